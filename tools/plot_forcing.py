@@ -13,7 +13,7 @@ Usage (from the repository root; see doc/validation/forcing.md for the runs):
   /usr/bin/python3 tools/plot_forcing.py \
       --shake sine=DIR/shake_sine.dat --shake "El Centro"=DIR/shake_elcentro.dat \
       --record DIR/record_none.dat --record-linear DIR/record_linear.dat \
-      --at2 ../shared/data/elcentro_1940_ns.at2 --outdir doc/validation/img
+      --at2 data/accelerograms/elcentro_1940_ns.at2 --outdir doc/validation/img
 """
 
 import argparse
@@ -139,7 +139,7 @@ def main():
                    help="LABEL=FILE written by in.shake -var dump yes (repeatable)")
     p.add_argument("--record", help="file written by examples/shake/in.record")
     p.add_argument("--record-linear", help="the same with -var baseline linear")
-    p.add_argument("--at2", default="../shared/data/elcentro_1940_ns.at2")
+    p.add_argument("--at2", default="data/accelerograms/elcentro_1940_ns.at2")
     p.add_argument("--outdir", default="doc/validation/img")
     args = p.parse_args()
     os.makedirs(args.outdir, exist_ok=True)

@@ -1,13 +1,17 @@
 // DAMAGE-SPH: compute dsph/energy -- energy balance and damage fraction.
 //
 //   [1] KE   = sum_g 1/2 m v^2
-//   [2] Eel  = sum_g V (P^2/(2K) + S:S/(4G)),  V = m/rho, P = K (rho/rho0 - 1)
+//   [2] Eel  = sum_g V psi(sigma_d),  V = m/rho: energy of the acting stress
+//              sigma_d (tensile principal values scaled by 1 - D), with
+//              psi = P_d^2/(2K) + S_d:S_d/(4G); undamaged: P = K (rho/rho0 - 1), S
 //   [3] PE   = - sum_fixgravity sum_{g and fix group} m g.(x_unwrapped - origin)
 //   [4] Ediss: energy dissipated by artificial viscosity (whole system,
 //              from fix dsph/integrate)
 //   [5] Wground: sum of compute_scalar() of all fix dsph/ground
 //   [6] Dfrac = sum_g V0 D / sum_g V0
 //   [7] KE + Eel + PE
+//   [8] Efrac: energy released by damage (whole system, from fix
+//              dsph/integrate); W = d[7] + [4] + [8] up to the model's residual
 // (sum_g: over the owned atoms of the compute group, then over ranks)
 
 #include "compute_dsph_energy.h"
@@ -18,7 +22,7 @@
 #include "atom.h"
 #include "domain.h"
 #include "dsph_compat.h"
-#include "dsph_elastic.h"
+#include "dsph_fracture_energy.h"
 #include "error.h"
 #include "fix.h"
 #include "force.h"
@@ -145,9 +149,7 @@ void ComputeDSPHEnergy::compute_vector()
     if (!pair->handles_type(type[i]) || rho[i] <= 0.0) continue;
     const DSPH::Material &mat = pair->material_of_type(type[i]);
     const double P = DSPH::pressure_linear(rho[i], mat.rho0, mat.K);
-    double w = P * P / (2.0 * mat.K);
-    if (mat.G > 0.0) w += DSPH::double_dot(S[i], S[i]) / (4.0 * mat.G);
-    local[1] += (m / rho[i]) * w;
+    local[1] += (m / rho[i]) * DSPH::damaged_energy_density(P, S[i], D[i], mat.K, mat.G);
     local[3] += vol0[i] * D[i];
     local[4] += vol0[i];
   }
@@ -167,4 +169,5 @@ void ComputeDSPHEnergy::compute_vector()
   vector[GROUND_WORK] = ground;
   vector[DAMAGE_FRACTION] = (all[4] > 0.0) ? all[3] / all[4] : 0.0;
   vector[TOTAL] = vector[KINETIC] + vector[ELASTIC] + vector[GRAVITY];
+  vector[FRACTURE] = integrator->fracture_energy();
 }

@@ -14,7 +14,7 @@ namespace LAMMPS_NS {
 class ComputeDSPHEnergy : public Compute {
  public:
   // vector entries (0-based): c_ID[1] is KINETIC
-  enum { KINETIC, ELASTIC, GRAVITY, DISSIPATED, GROUND_WORK, DAMAGE_FRACTION, TOTAL, NVALUES };
+  enum { KINETIC, ELASTIC, GRAVITY, DISSIPATED, GROUND_WORK, DAMAGE_FRACTION, TOTAL, FRACTURE, NVALUES };
 
   ComputeDSPHEnergy(class LAMMPS *, int, char **);
   ~ComputeDSPHEnergy() override;

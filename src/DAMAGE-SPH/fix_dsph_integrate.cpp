@@ -18,14 +18,17 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "dsph_args.h"
 #include "dsph_compat.h"
 #include "dsph_damage.h"
+#include "dsph_fracture_energy.h"
 #include "error.h"
 #include "domain.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include <cmath>
@@ -52,8 +55,9 @@ const bool tensor_carried[FixDSPHIntegrate::NTENSOR] = {true, false, true, true}
 
 FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), max_damage_step(0.05), nlimited_damage(0), cfl(0.3), rho_lo(0.5),
-    rho_hi(2.0), auto_dt(0), eval_valid(0), warned_dt(0), dt_stable(0.0), ediss_local(0.0),
-    power_prev(0.0), nlimited_run_start(0), pair(nullptr)
+    rho_hi(2.0), dt_max_ratio(3.0), auto_dt(0), eval_valid(0), warned_dt(0), dt_stable(0.0),
+    ediss_local(0.0), efrac_local(0.0), power_prev(0.0), box_setup(0.0), nlimited_run_start(0),
+    pair(nullptr)
 {
   if (narg < 3) error->all(FLERR, "Illegal fix dsph/integrate command: fix ID group dsph/integrate [keyword value ...]");
 
@@ -62,7 +66,7 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     std::string kw = arg[iarg];
     if (kw == "cfl") {
       if (iarg + 2 > narg) error->all(FLERR, "Fix dsph/integrate: keyword cfl needs a value");
-      cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      cfl = DSPHArgs::number(error, FLERR, "Fix dsph/integrate", "cfl", arg[iarg + 1]);
       if (cfl <= 0.0 || cfl > 1.0)
         error->all(FLERR, "Fix dsph/integrate: cfl must be in (0,1], got {}", cfl);
       iarg += 2;
@@ -79,8 +83,9 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     } else if (kw == "density_band") {
       if (iarg + 3 > narg)
         error->all(FLERR, "Fix dsph/integrate: keyword density_band needs two values (lo hi)");
-      rho_lo = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      rho_hi = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      const char *cmd = "Fix dsph/integrate";
+      rho_lo = DSPHArgs::number(error, FLERR, cmd, "density_band lo", arg[iarg + 1]);
+      rho_hi = DSPHArgs::number(error, FLERR, cmd, "density_band hi", arg[iarg + 2]);
       if (rho_lo <= 0.0 || rho_lo >= 1.0 || rho_hi <= 1.0)
         error->all(FLERR,
                    "Fix dsph/integrate: density_band needs 0 < lo < 1 < hi (ratios rho/rho0), "
@@ -89,15 +94,24 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     } else if (kw == "max_damage_step") {
       if (iarg + 2 > narg)
         error->all(FLERR, "Fix dsph/integrate: keyword max_damage_step needs a value");
-      max_damage_step = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      max_damage_step =
+          DSPHArgs::number(error, FLERR, "Fix dsph/integrate", "max_damage_step", arg[iarg + 1]);
       if (max_damage_step <= 0.0 || max_damage_step > 1.0)
         error->all(FLERR, "Fix dsph/integrate: max_damage_step must be in (0,1], got {}",
                    max_damage_step);
       iarg += 2;
+    } else if (kw == "dt_max_ratio") {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Fix dsph/integrate: keyword dt_max_ratio needs a value (0 = no limit)");
+      dt_max_ratio = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (dt_max_ratio != 0.0 && !(dt_max_ratio >= 1.0))
+        error->all(FLERR, "Fix dsph/integrate: dt_max_ratio must be >= 1, or 0 for no limit; got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
       error->all(FLERR,
                  "Fix dsph/integrate: unknown keyword '{}' (allowed: cfl, auto_dt, "
-                 "density_band, max_damage_step)", kw);
+                 "density_band, max_damage_step, dt_max_ratio)", kw);
   }
 
   for (int ifix = 0; ifix < modify->nfix; ++ifix)
@@ -111,12 +125,12 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
   create_attribute = 1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 6;
   global_freq = 1;
   extscalar = 0;
-  // dt and time are intensive; the capped-step count and dissipated energy are sums
+  // dt and time are intensive; counts and energies are sums
   extvector = -1;
-  extlist = new int[4]{0, 1, 0, 1};
+  extlist = new int[6]{0, 1, 0, 1, 1, 1};
 
   nper_exchange = 0;
   for (int s = 0; s < NSCALAR; ++s) {
@@ -255,8 +269,15 @@ void FixDSPHIntegrate::setup(int)
   nlimited_run_start = count_limited();
   power_prev = pair->viscous_power(atom->v);
   dt_stable = stable_timestep();
+  box_setup = box_extent();
   if (auto_dt) {
     reset_dt_global(dt_stable);
+  } else if (dt_max_ratio > 0.0 && update->dt > dt_max_ratio * dt_stable) {
+    error->all(FLERR,
+               "Fix dsph/integrate: timestep {:.6g} is {:.3g} times the stable limit {:.6g} "
+               "(cfl {} * h / (c_L + |v|)); such a run blows up at once. Use a smaller timestep, "
+               "'auto_dt yes', or 'dt_max_ratio 0' to run it anyway",
+               update->dt, update->dt / dt_stable, dt_stable, cfl);
   } else if (update->dt > dt_stable && !warned_dt) {
     warned_dt = 1;
     if (comm->me == 0)
@@ -299,6 +320,39 @@ void FixDSPHIntegrate::initial_integrate(int)
       ve[i][k] = v[i][k];
     }
   }
+  check_runaway();
+}
+
+/* ----------------------------------------------------------------------
+   before the neighbour build: a particle that moves more than the skin in
+   one step, or faster than sound, is a numerical runaway; caught here, it
+   cannot first blow the shrink-wrapped box up and stall the binning
+------------------------------------------------------------------------- */
+
+void FixDSPHIntegrate::check_runaway()
+{
+  double **x = atom->x, **v = atom->v;
+  int *type = atom->type, *mask = atom->mask;
+  const double dt = update->dt, skin = neighbor->skin;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double vmag = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    const double cL = pair->material_of_type(type[i]).longitudinal_speed();
+    if (!(vmag <= cL) || !(vmag * dt <= skin))
+      error->one(FLERR,
+                 "Fix dsph/integrate: runaway particle at step {}: particle {} at "
+                 "({:.6g} {:.6g} {:.6g}) has |v| = {:.6g} m/s (sound speed c_L {:.6g}) and moved "
+                 "{:.6g} m in one step (neighbor skin {:.6g}); the timestep {:.6g} is too large "
+                 "(stable limit {:.6g}) or the input drives it",
+                 update->ntimestep, atom->tag[i], x[i][0], x[i][1], x[i][2], vmag, cL, vmag * dt,
+                 skin, dt, dt_stable);
+  }
+}
+
+// largest edge of the (shrink-wrapped) box
+double FixDSPHIntegrate::box_extent() const
+{
+  return std::max(domain->prd[0], std::max(domain->prd[1], domain->prd[2]));
 }
 
 void FixDSPHIntegrate::advance_state()
@@ -317,15 +371,26 @@ void FixDSPHIntegrate::advance_state()
 void FixDSPHIntegrate::advance_damage(const double *rate_new)
 {
   const double dt = update->dt;
-  int *mask = atom->mask;
-  double *D = scalar(DAMAGE), *dD = scalar(DDAMAGE);
+  int *mask = atom->mask, *type = atom->type;
+  double *D = scalar(DAMAGE), *dD = scalar(DDAMAGE), *rho = scalar(RHO);
+  double **S = tensor(STRESS);
+  double *rmass = atom->rmass, *mass = atom->mass;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double rate = 0.5 * (dD[i] + rate_new[i]);
     if (rate > 0.0) {
       bool limited = false;
+      const double D_old = D[i];
       D[i] = DSPH::advance_damage(D[i], rate, dt, max_damage_step, &limited);
       if (limited) nlimited_damage++;
+      if (D[i] > D_old) {
+        // the energy the increment takes out of the acting stress
+        const DSPH::Material &mat = pair->material_of_type(type[i]);
+        const double vol = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
+        efrac_local += vol *
+            DSPH::fracture_release_density(DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i],
+                                           D_old, D[i], mat.K, mat.G);
+      }
     }
     dD[i] = rate_new[i];
   }
@@ -354,15 +419,24 @@ void FixDSPHIntegrate::final_integrate()
 void FixDSPHIntegrate::check_sanity(const char *where)
 {
   double **x = atom->x, **v = atom->v;
-  double *rho = scalar(RHO);
+  double *rho = scalar(RHO), *D = scalar(DAMAGE);
   double **S = tensor(STRESS);
   int *type = atom->type, *mask = atom->mask;
+  nopen_local = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     bool finite = std::isfinite(rho[i]);
     for (int k = 0; k < 3; ++k) finite = finite && std::isfinite(x[i][k]) && std::isfinite(v[i][k]);
     for (int k = 0; k < 6; ++k) finite = finite && std::isfinite(S[i][k]);
     const double ratio = rho[i] / pair->material_of_type(type[i]).rho0;
+    // a fully damaged particle carries no tension: its density falling
+    // below the band is a crack opening (its neighbours move away), not a
+    // numerical failure; it must only stay positive
+    const bool opening = (D[i] >= 1.0) && ratio < rho_lo;
+    if (opening && finite && ratio > 0.0) {
+      ++nopen_local;
+      continue;
+    }
     if (!finite || ratio < rho_lo || ratio > rho_hi)
       error->one(FLERR,
                  "Fix dsph/integrate: simulation blew up at step {} ({}): particle {} at "
@@ -404,6 +478,15 @@ void FixDSPHIntegrate::end_of_step()
   // and not in final_integrate so that prescribed (ground) velocities count
   power_prev = pair->viscous_power(atom->v);
   ediss_local += 0.5 * update->dt * power_prev;
+  // a runaway that escaped the per-particle check still must not stall
+  // the binning of an ever larger shrink-wrapped box
+  const double extent = box_extent();
+  if (box_setup > 0.0 && extent > 1000.0 * box_setup)
+    error->all(FLERR,
+               "Fix dsph/integrate: the simulation box grew from {:.6g} to {:.6g} m (x1000) since "
+               "the start of the run at step {}: particles run away; reduce the timestep, or use "
+               "fixed boundaries ('boundary f f p') with 'thermo_modify lost ignore' for fragments",
+               box_setup, extent, update->ntimestep);
   if (!auto_dt) return;
   dt_stable = stable_timestep();
   reset_dt_global(dt_stable);
@@ -434,7 +517,18 @@ double FixDSPHIntegrate::compute_vector(int n)
   if (n == 0) return dt_stable;
   if (n == 1) return (double) count_limited();
   if (n == 2) return update->atime + (update->ntimestep - update->atimestep) * update->dt;
-  return dissipated_energy();
+  if (n == 3) return dissipated_energy();
+  if (n == 4) return fracture_energy();
+  bigint nopen = 0;
+  MPI_Allreduce(&nopen_local, &nopen, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return (double) nopen;
+}
+
+double FixDSPHIntegrate::fracture_energy()
+{
+  double all = 0.0;
+  MPI_Allreduce(&efrac_local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
 }
 
 double FixDSPHIntegrate::dissipated_energy()
@@ -540,14 +634,14 @@ int FixDSPHIntegrate::maxsize_restart()
 
 void FixDSPHIntegrate::write_restart(FILE *fp)
 {
-  const double ediss = dissipated_energy();
+  const double ediss = dissipated_energy(), efrac = fracture_energy();
   bigint nlim = 0;
   MPI_Allreduce(&nlimited_damage, &nlim, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (comm->me == 0) {
-    double list[4] = {(double) eval_valid, (double) nlim, (double) nper_exchange, ediss};
+    double list[5] = {(double) eval_valid, (double) nlim, (double) nper_exchange, ediss, efrac};
     int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 4, fp);
+    fwrite(list, sizeof(double), 5, fp);
   }
 }
 
@@ -559,6 +653,7 @@ void FixDSPHIntegrate::restart(char *buf)
   eval_valid = static_cast<int>(list[0]);
   nlimited_damage = (comm->me == 0) ? static_cast<bigint>(list[1]) : 0;
   ediss_local = (comm->me == 0) ? list[3] : 0.0;
+  efrac_local = (comm->me == 0) ? list[4] : 0.0;
 }
 
 double FixDSPHIntegrate::memory_usage()

@@ -71,14 +71,19 @@ class FixDSPHIntegrate : public Fix {
   // energy dissipated by artificial viscosity since the fix was defined
   // (trapezoidal time integral of the pair style's dissipation rate), all ranks
   double dissipated_energy();
+  // energy released from the acting stress by damage increments (fracture
+  // dissipation, never decreasing), all ranks
+  double fracture_energy();
 
  private:
   int index_scalar[NSCALAR], index_tensor[NTENSOR];
   int nper_exchange;
-  double cfl, rho_lo, rho_hi;
+  double cfl, rho_lo, rho_hi, dt_max_ratio;
   int auto_dt, eval_valid, warned_dt;
   double dt_stable;
-  double ediss_local, power_prev;
+  double ediss_local, efrac_local, power_prev;
+  double box_setup;          // largest box edge at the setup of the run
+  bigint nopen_local = 0;    // fully damaged particles below the density band
   bigint nlimited_run_start;    // all ranks, at the setup of the current run
   bigint count_limited();
   class PairDSPHSolid *pair;
@@ -86,6 +91,8 @@ class FixDSPHIntegrate : public Fix {
   void prepare_state();
   double stable_timestep();
   void check_sanity(const char *where);
+  void check_runaway();
+  double box_extent() const;
   void reset_dt_global(double dt);
 };
 

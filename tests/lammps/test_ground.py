@@ -21,7 +21,7 @@ import tempfile
 from lmprun import run, check, fail, verify_lines, thermo, SOURCE_DIR
 
 SHAKE_DIR = os.path.join(SOURCE_DIR, "examples", "shake")
-ELCENTRO = os.path.join(SOURCE_DIR, "..", "shared", "data", "elcentro_1940_ns.at2")
+ELCENTRO = os.path.join(SOURCE_DIR, "data", "accelerograms", "elcentro_1940_ns.at2")
 SOLIDS = os.path.join(SOURCE_DIR, "potentials", "test_solids.dsph")
 G0 = 9.80665
 

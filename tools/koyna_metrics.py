@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""Measure the Koyna findings of one run of examples/koyna/koyna.in.
+
+Usage (from examples/koyna, after a run):
+  python3 ../../tools/koyna_metrics.py [TAG] [--json]
+
+Reads TAG_series.dat, TAG.dump and TAG_spectrum.dat (TAG defaults to koyna)
+and prints, next to the paper's values (SPEC: Das & Cleary):
+first damage time and site, damage fraction at 0.37 s, 0.44 s and at the
+end, the cycle-mean kinetic energy maximum and its time, the elastic-energy
+range, the early wave stress and the spectral peaks.
+"""
+
+import argparse
+import json
+import math
+
+import numpy as np
+
+PAPER = {
+    "first_damage_t": 0.09,
+    "first_damage_site": (19.25, 66.5),    # the neck
+    "dfrac_037": 0.08,
+    "dfrac_044": 0.12,
+    "ke_mean_max": 226e6,
+    "ke_mean_max_t": 0.35,
+    "eel_range": (253e6, 313e6),
+    "early_vm": 70e6,
+    "ke_peaks": (0.5, 10.0, 19.8, 30.1, 40.2),
+    "eel_peaks": (10.0, 20.0),
+}
+
+COLS = ("t Dfrac_dam KE_dam KE_base KE_solid Eel_dam Eel_base Eel_solid PE_all W_ground "
+        "Evisc Efrac residual vM_max_dam vM_max_base atoms opened").split()
+
+
+def read_series(path):
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(COLS[: data.shape[1]])}
+
+
+def read_dump(path, want=None):
+    """Yield (step, columns dict) per frame of a dump custom text file."""
+    with open(path) as f:
+        while True:
+            line = f.readline()
+            if not line:
+                return
+            if not line.startswith("ITEM: TIMESTEP"):
+                continue
+            step = int(f.readline())
+            f.readline()
+            n = int(f.readline())
+            for _ in range(5):    # box bounds (4 lines), then ITEM: ATOMS
+                header = f.readline()
+            names = header.split()[2:]
+            rows = [f.readline() for _ in range(n)]
+            if want is not None and not want(step):
+                continue
+            arr = np.array([r.split() for r in rows], dtype=float).reshape(n, len(names))
+            yield step, {nm: arr[:, k] for k, nm in enumerate(names)}
+
+
+def read_peaks(path):
+    """Peak frequencies per value from the fix dsph/spectrum file's PSD columns."""
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    freq = data[:, 0]
+    peaks = []
+    for c in range(1, data.shape[1]):
+        p = data[:, c]
+        idx = [i for i in range(1, len(p) - 1) if p[i] > p[i - 1] and p[i] >= p[i + 1]]
+        idx.sort(key=lambda i: -p[i])
+        peaks.append(sorted(freq[i] for i in idx[:6]))
+    return peaks
+
+
+def cycle_mean(t, y, period):
+    dt = t[1] - t[0]
+    n = min(max(1, int(round(period / dt))), len(y))
+    m = np.convolve(y, np.ones(n) / n, mode="valid")
+    tm = t[(n - 1) // 2: (n - 1) // 2 + len(m)]
+    return tm, m
+
+
+def at(t, y, when):
+    return float(np.interp(when, t, y)) if t[0] <= when <= t[-1] else float("nan")
+
+
+def measure(tag, period=0.1):
+    s = read_series(tag + "_series.dat")
+    t = s["t"]
+    out = {}
+    dmg = np.nonzero(s["Dfrac_dam"] > 0)[0]
+    out["first_damage_t"] = float(t[dmg[0]]) if len(dmg) else float("nan")
+    out["dfrac_037"] = at(t, s["Dfrac_dam"], 0.37)
+    out["dfrac_044"] = at(t, s["Dfrac_dam"], 0.44)
+    out["dfrac_end"] = float(s["Dfrac_dam"][-1])
+    out["t_end"] = float(t[-1])
+    tm, km = cycle_mean(t, s["KE_solid"], period)
+    k = int(np.argmax(km))
+    out["ke_mean_max"] = float(km[k])
+    out["ke_mean_max_t"] = float(tm[k])
+    out["ke_mean_at_1.6"] = at(tm, km, 1.6)
+    late = t >= 0.1
+    e = s["Eel_solid"][late] if late.any() else s["Eel_solid"]
+    out["eel_range"] = (float(np.percentile(e, 5)), float(np.percentile(e, 95)))
+    early = t <= (out["first_damage_t"] if len(dmg) else t[-1])
+    out["early_vm"] = float(np.max(s["vM_max_dam"][early]))
+    out["vm_max"] = float(np.max(s["vM_max_dam"]))
+    out["lost"] = int(s["atoms"][0] - s["atoms"][-1])
+    out["opened_max"] = int(np.max(s["opened"]))
+    w = s["W_ground"]
+    scale = max(float(np.max(np.abs(w))), 1.0)
+    out["balance_rel"] = float(np.max(np.abs(s["residual"])) / scale)
+    efr = s["Efrac"]
+    out["efrac_monotone"] = bool(np.all(np.diff(efr) >= -1e-9 * max(abs(efr[-1]), 1.0)))
+    out["efrac_end"] = float(efr[-1])
+    # site of the first damage: centroid of the damaged particles of the
+    # first frame that has any (frames and series rows share the cadence)
+    out["first_damage_site"] = (float("nan"), float("nan"))
+    if len(dmg):
+        for step, fr in read_dump(tag + ".dump"):
+            hit = (fr["d_dsph_damage"] > 0) & (fr["type"] == 1)
+            if hit.any():
+                out["first_damage_site"] = (float(np.mean(fr["x"][hit])), float(np.mean(fr["y"][hit])))
+                out["first_damage_n"] = int(hit.sum())
+                break
+    try:
+        pk = read_peaks(tag + "_spectrum.dat")
+        out["ke_peaks"] = [float(x) for x in pk[0]]
+        out["eel_peaks"] = [float(x) for x in pk[1]]
+    except (OSError, IndexError, ValueError):
+        pass
+    return out
+
+
+def fmt(v):
+    if isinstance(v, (list, tuple)):
+        return "(" + ", ".join(fmt(x) for x in v) + ")"
+    if isinstance(v, float):
+        if math.isnan(v):
+            return "-"
+        return "{:.4g}".format(v)
+    return str(v)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("tag", nargs="?", default="koyna")
+    p.add_argument("--json", action="store_true")
+    a = p.parse_args()
+    m = measure(a.tag)
+    if a.json:
+        print(json.dumps(m))
+        return
+    for k, v in m.items():
+        print("{:18s} {:>34s}   paper {}".format(k, fmt(v), fmt(PAPER[k]) if k in PAPER else ""))
+
+
+if __name__ == "__main__":
+    main()

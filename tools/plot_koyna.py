@@ -1,0 +1,194 @@
+#!/usr/bin/env python3
+"""Figures of a run of examples/koyna/koyna.in, laid out like Das & Cleary's.
+
+Usage (from examples/koyna, after the run; Debian's python3 with matplotlib):
+  /usr/bin/python3 ../../tools/plot_koyna.py [TAG] [--outdir DIR] [--movie]
+
+Reads TAG_series.dat, TAG.dump and TAG_spectrum.dat (TAG defaults to koyna)
+and writes into DIR (default: the current folder):
+  TAG_fig2_early_waves.png   von Mises stress of the early waves (0-70 MPa)
+  TAG_fig3_fracture.png      von Mises stress and damage at the paper's instants
+  TAG_fig4_damage.png        damage fraction of the dam against time
+  TAG_fig5_kinetic.png       kinetic energy (dam, base, total, cycle mean) and its PSD
+  TAG_fig6_velocity.png      velocity magnitude at the paper's instants
+  TAG_fig7_elastic.png       elastic energy (dam, base, total) and its PSD
+  TAG_movie.mp4              damage and stress frames (--movie, needs ffmpeg)
+"""
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from koyna_metrics import cycle_mean, read_dump, read_series  # noqa: E402
+
+FRACTURE_TIMES = (0.10, 0.15, 0.20, 0.26, 0.30, 0.38, 0.44, 1.0, 2.5)
+EARLY_TIMES = (0.02, 0.04, 0.06, 0.08)
+
+
+def frames_at(tag, times, series_t):
+    """Dump frames nearest to the wanted times (frame k <-> series row k)."""
+    cadence = series_t[1] - series_t[0]
+    want = {int(round(t / cadence)): t for t in times if t <= series_t[-1] + 1e-9}
+    got = {}
+    for k, (step, fr) in enumerate(read_dump(tag + ".dump")):
+        if k in want:
+            got[want[k]] = fr
+        if len(got) == len(want):
+            break
+    return [(t, got[t]) for t in times if t in got]
+
+
+def panel_row(fig, axes, frames, value, label, cmap, vmin, vmax, scale=1.0):
+    sc = None
+    for ax, (t, fr) in zip(axes, frames):
+        c = value(fr) * scale
+        sc = ax.scatter(fr["x"], fr["y"], c=c, s=1.6, marker="s", cmap=cmap, vmin=vmin, vmax=vmax,
+                        linewidths=0)
+        ax.set_title("t = {:.2f} s".format(t), fontsize=9)
+        ax.set_aspect("equal")
+        ax.set_xlim(-40, 110)
+        ax.set_ylim(-22, 112)
+        ax.set_xticks([])
+        ax.set_yticks([])
+    for ax in axes[len(frames):]:
+        ax.axis("off")
+    if sc is not None:
+        cb = fig.colorbar(sc, ax=list(axes), shrink=0.9, pad=0.01)
+        cb.set_label(label)
+
+
+def speed(fr):
+    return np.hypot(fr["vx"], fr["vy"])
+
+
+def fig_frames(tag, outdir, series, times, rows, name, ncol):
+    frames = frames_at(tag, times, series["t"])
+    if not frames:
+        return None
+    nrow = len(rows) * int(np.ceil(len(frames) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(2.3 * ncol + 1.2, 2.2 * nrow), dpi=110, squeeze=False)
+    per = int(np.ceil(len(frames) / ncol))
+    for r, (value, label, cmap, vmin, vmax, scale) in enumerate(rows):
+        for block in range(per):
+            chunk = frames[block * ncol:(block + 1) * ncol]
+            ax_row = axes[r * per + block]
+            panel_row(fig, ax_row, chunk, value, label, cmap, vmin, vmax, scale)
+    path = os.path.join(outdir, "{}_{}.png".format(tag, name))
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def psd(tag):
+    data = np.loadtxt(tag + "_spectrum.dat", comments="#", ndmin=2)
+    return data[:, 0], data[:, 1], data[:, 2]
+
+
+def fig_energy(tag, outdir, s, which, name, ylabel, peaks_paper):
+    t = s["t"]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 3.8), dpi=110)
+    for col, lab in ((which + "_dam", "dam"), (which + "_base", "base"), (which + "_solid", "dam + base")):
+        a.plot(t, s[col] / 1e6, lw=0.8, label=lab)
+    if which == "KE":
+        tm, km = cycle_mean(t, s["KE_solid"], 0.1)
+        a.plot(tm, km / 1e6, "k", lw=1.6, label="dam + base, cycle mean (0.1 s)")
+    a.set_xlabel("simulated time t [s]")
+    a.set_ylabel(ylabel + " [MJ]")
+    a.legend(frameon=False, fontsize=8)
+    f, pk, pe = psd(tag)
+    p = pk if which == "KE" else pe
+    keep = (f > 0) & (f <= 50)
+    b.semilogy(f[keep], p[keep], lw=1.0, label="this run")
+    for k, fp in enumerate(peaks_paper):
+        b.axvline(fp, color="0.6", ls="--", lw=0.8, label="paper's peaks" if k == 0 else None)
+    b.set_xlabel("frequency [Hz]")
+    b.set_ylabel("PSD of " + ylabel + " [J$^2$/Hz]")
+    b.legend(frameon=False, fontsize=8)
+    b.set_title("0 < t < {:.2f} s".format(t[-1]), fontsize=9)
+    fig.tight_layout()
+    path = os.path.join(outdir, "{}_{}.png".format(tag, name))
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def fig_damage(tag, outdir, s):
+    fig, ax = plt.subplots(figsize=(6.5, 3.6), dpi=110)
+    ax.plot(s["t"], s["Dfrac_dam"], lw=1.4, label="this run")
+    ax.plot([0.09, 0.37, 0.44], [0.0, 0.08, 0.12], "ko", ms=5, label="paper: first damage, B, C")
+    ax.set_xlabel("simulated time t [s]")
+    ax.set_ylabel("damage fraction of the dam (volume mean D)")
+    ax.legend(frameon=False, fontsize=8)
+    fig.tight_layout()
+    path = os.path.join(outdir, "{}_fig4_damage.png".format(tag))
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def movie(tag, outdir, s, every=2):
+    if not shutil.which("ffmpeg"):
+        print("plot_koyna: ffmpeg not found, no movie")
+        return None
+    tmp = os.path.join(outdir, tag + "_movie_frames")
+    os.makedirs(tmp, exist_ok=True)
+    cadence = s["t"][1] - s["t"][0]
+    n = 0
+    for k, (step, fr) in enumerate(read_dump(tag + ".dump")):
+        if k % every:
+            continue
+        fig, axes = plt.subplots(1, 2, figsize=(9, 4), dpi=90, squeeze=False)
+        panel_row(fig, axes[0][:1], [(k * cadence, fr)], lambda f: f["c_sig[2]"], "von Mises [MPa]",
+                  "viridis", 0, 70, 1e-6)
+        panel_row(fig, axes[0][1:], [(k * cadence, fr)], lambda f: f["d_dsph_damage"], "damage D",
+                  "inferno", 0, 1)
+        fig.savefig(os.path.join(tmp, "f{:05d}.png".format(n)))
+        plt.close(fig)
+        n += 1
+    path = os.path.join(outdir, tag + "_movie.mp4")
+    subprocess.run(["ffmpeg", "-y", "-loglevel", "error", "-framerate", "12", "-i",
+                    os.path.join(tmp, "f%05d.png"), "-pix_fmt", "yuv420p", path], check=True)
+    shutil.rmtree(tmp)
+    return path
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("tag", nargs="?", default="koyna")
+    p.add_argument("--outdir", default=".")
+    p.add_argument("--movie", action="store_true")
+    a = p.parse_args()
+    s = read_series(a.tag + "_series.dat")
+    vm = ("von Mises stress [MPa]", "viridis")
+    made = [
+        fig_frames(a.tag, a.outdir, s, EARLY_TIMES,
+                   [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, 70, 1e-6)], "fig2_early_waves", 4),
+        fig_frames(a.tag, a.outdir, s, FRACTURE_TIMES,
+                   [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, 70, 1e-6),
+                    (lambda f: f["d_dsph_damage"], "damage D", "inferno", 0, 1, 1.0)],
+                   "fig3_fracture", 5),
+        fig_frames(a.tag, a.outdir, s, FRACTURE_TIMES,
+                   [(speed, "velocity magnitude [m/s]", "plasma", 0, 10, 1.0)], "fig6_velocity", 5),
+        fig_damage(a.tag, a.outdir, s),
+        fig_energy(a.tag, a.outdir, s, "KE", "fig5_kinetic", "kinetic energy",
+                   (0.5, 10.0, 19.8, 30.1, 40.2)),
+        fig_energy(a.tag, a.outdir, s, "Eel", "fig7_elastic", "elastic energy", (10.0, 20.0)),
+    ]
+    if a.movie:
+        made.append(movie(a.tag, a.outdir, s))
+    for m in made:
+        if m:
+            print("plot_koyna: wrote", m)
+
+
+if __name__ == "__main__":
+    main()
