@@ -17,9 +17,10 @@
 #ifndef DSPH_ACCELEROGRAM_H
 #define DSPH_ACCELEROGRAM_H
 
+#include "dsph_parse.h"
+
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <istream>
@@ -32,18 +33,6 @@ namespace DSPH {
 
 // Standard gravity (CGPM 1901), the "g" in which PEER records are given.
 const double STANDARD_GRAVITY = 9.80665;
-
-// A malformed input file.  `line` is the 1-based line number of the offending
-// line (0 if the problem is not tied to a line) so a caller can report
-// "file:line: message" the way compilers do.
-struct InputError : std::runtime_error {
-  int line;
-  InputError(int line_number, const std::string &message) :
-      std::runtime_error("line " + std::to_string(line_number) + ": " + message),
-      line(line_number)
-  {
-  }
-};
 
 // Samples as read from a file, before any unit conversion.
 struct AccelerationRecord {
@@ -58,22 +47,14 @@ struct AccelerationRecord {
 
 namespace accelerogram_detail {
 
-  // Parses a whole token as a finite double.  Fortran 'D' exponents
-  // (1.0D-03), found in old records, are accepted; nan/inf are not, since a
-  // non-finite sample would silently poison the whole integrated history.
-  inline bool parse_number(const std::string &token, double &value)
+  // Parses a whole token as a finite double (dsph_parse.h).  Fortran 'D'
+  // exponents (1.0D-03), found in old records, are accepted.
+  inline NumberProblem parse_number(const std::string &token, double &value)
   {
-    if (token.empty()) return false;
     std::string s(token);
     for (std::size_t i = 0; i < s.size(); ++i)
       if (s[i] == 'D' || s[i] == 'd') s[i] = 'e';
-    const char *begin = s.c_str();
-    char *end = nullptr;
-    errno = 0;
-    const double v = std::strtod(begin, &end);
-    if (end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v)) return false;
-    value = v;
-    return true;
+    return parse_double(s, value);
   }
 
   inline std::vector<std::string> split_whitespace(const std::string &line)
@@ -165,13 +146,16 @@ namespace accelerogram_detail {
                            trim(line) + "'");
 
     double n = 0.0;
-    if (!parse_number(npts_text, n) || n != std::floor(n) || n < 1.0 || n > 1.0e12)
+    NumberProblem p = parse_number(npts_text, n);
+    if (p != NumberProblem::None)
+      throw InputError(line_number, "invalid PEER .AT2 header: NPTS: " + describe(p, npts_text));
+    if (n != std::floor(n) || n < 1.0 || n > 1.0e12)
       throw InputError(line_number, "invalid PEER .AT2 header: NPTS must be a positive integer, "
                                     "found '" + npts_text + "'");
     npts = static_cast<long>(n);
-    if (!parse_number(dt_text, dt))
-      throw InputError(line_number,
-                       "invalid PEER .AT2 header: DT is not a number, found '" + dt_text + "'");
+    p = parse_number(dt_text, dt);
+    if (p != NumberProblem::None)
+      throw InputError(line_number, "invalid PEER .AT2 header: DT: " + describe(p, dt_text));
     if (!(dt > 0.0))
       throw InputError(line_number,
                        "invalid PEER .AT2 header: DT must be > 0, found '" + dt_text + "'");
@@ -212,10 +196,10 @@ inline AccelerationRecord read_peer_at2(std::istream &in)
     last_data_line = line_number;
     for (std::size_t i = 0; i < tokens.size(); ++i) {
       double v;
-      if (!parse_number(tokens[i], v))
-        throw InputError(line_number, "not a number: '" + tokens[i] + "' (value " +
-                                          std::to_string(values.size() + 1) +
-                                          " of the record)");
+      const NumberProblem p = parse_number(tokens[i], v);
+      if (p != NumberProblem::None)
+        throw InputError(line_number, "value " + std::to_string(values.size() + 1) +
+                                          " of the record: " + describe(p, tokens[i]));
       values.push_back(v);
       if (static_cast<long>(values.size()) == npts + 1) first_extra_line = line_number;
     }
@@ -280,11 +264,14 @@ inline AccelerationRecord read_acceleration_columns(std::istream &in)
                                         ", in '" + trim(line) + "'");
     }
 
+    static const char *const column_names[4] = {"t", "a_x", "a_y", "a_z"};
     std::vector<double> v(ncols);
-    for (std::size_t c = 0; c < ncols; ++c)
-      if (!parse_number(tokens[c], v[c]))
-        throw InputError(line_number, "not a number: '" + tokens[c] + "' in column " +
-                                          std::to_string(c + 1));
+    for (std::size_t c = 0; c < ncols; ++c) {
+      const NumberProblem p = parse_number(tokens[c], v[c]);
+      if (p != NumberProblem::None)
+        throw InputError(line_number, "column " + std::to_string(c + 1) + " (" +
+                                          column_names[c] + "): " + describe(p, tokens[c]));
+    }
     if (!rec.time.empty() && !(v[0] > rec.time.back())) {
       throw InputError(line_number, "time must increase strictly: t = " + tokens[0] +
                                         " follows t = " + previous_time + " (line " +

@@ -1,13 +1,16 @@
-/* -*- c++ -*- DAMAGE-SPH: one line of a materials file, checked.
-   Knows nothing of LAMMPS: the pair style reads the file and reports the
-   message returned by make_material() through LAMMPS' error handler. */
+/* -*- c++ -*- DAMAGE-SPH: the lines of a materials file, checked.
+   Knows nothing of LAMMPS: the pair style opens the file and reports the
+   InputError of read_materials() through LAMMPS' error handler. */
 
 #ifndef DSPH_MATERIAL_H
 #define DSPH_MATERIAL_H
 
 #include "dsph_damage.h"
+#include "dsph_parse.h"
 
 #include <cmath>
+#include <istream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -51,6 +54,50 @@ inline std::string make_material(const std::string &name, const std::vector<doub
     if (mat.damage.cg <= 0) return "material " + name + ": crack speed C_g must be > 0";
   }
   return "";
+}
+
+// Reads every material of a materials file (doc/materials_file.rst): '#'
+// starts a comment, blank lines are skipped, every other line is
+// "name rho0 K G [k m [C_g]]".  A bad number, a bad line, a name defined
+// twice or a file without materials throws InputError with the line.
+inline std::vector<Material> read_materials(std::istream &in)
+{
+  static const char *const column_names[6] = {"rho0", "K", "G", "k", "m", "C_g"};
+  std::vector<Material> out;
+  std::vector<int> defined_on;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    std::string name, tok;
+    if (!(words >> name)) continue;
+    std::vector<double> values;
+    while (words >> tok) {
+      double v = 0.0;
+      const NumberProblem p = parse_double(tok, v);
+      if (p != NumberProblem::None) {
+        const std::size_t k = values.size();
+        throw InputError(line_number, "material " + name + ", column " + std::to_string(k + 2) +
+                                          " (" + (k < 6 ? column_names[k] : "extra value") +
+                                          "): " + describe(p, tok));
+      }
+      values.push_back(v);
+    }
+    Material mat;
+    const std::string why = make_material(name, values, mat);
+    if (!why.empty()) throw InputError(line_number, why);
+    for (std::size_t k = 0; k < out.size(); ++k)
+      if (out[k].name == name)
+        throw InputError(line_number, "material " + name + " is defined twice (first on line " +
+                                          std::to_string(defined_on[k]) + ")");
+    out.push_back(mat);
+    defined_on.push_back(line_number);
+  }
+  if (out.empty()) throw InputError(0, "defines no material");
+  return out;
 }
 
 }    // namespace DSPH

@@ -32,6 +32,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
+#include "dsph_args.h"
 #include "dsph_compat.h"
 #include "error.h"
 #include "group.h"
@@ -153,8 +154,8 @@ FixDSPHGround::FixDSPHGround(LAMMPS *lmp, int narg, char **arg) :
     } else if (kw == "scale") {
       only_for(FILE_RECORD, "scale");
       need(1, "a factor");
-      scale = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!std::isfinite(scale) || scale == 0.0)
+      scale = DSPHArgs::number(error, FLERR, "Fix dsph/ground", "scale", arg[iarg + 1]);
+      if (scale == 0.0)
         error->all(FLERR, "Fix dsph/ground: scale must be a finite non-zero number, got {}",
                    arg[iarg + 1]);
       iarg += 2;
@@ -330,19 +331,20 @@ void FixDSPHGround::parse_sine(int narg, char **arg, int &iarg)
     const int c = direction_of(arg[iarg]);
     if (active[c]) error->all(FLERR, "Fix dsph/ground: sine component {} given twice", arg[iarg]);
     int nval = 0;
-    while (nval < 3 && iarg + 1 + nval < narg && utils::is_double(arg[iarg + 1 + nval])) ++nval;
+    while (nval < 3 && iarg + 1 + nval < narg && DSPHArgs::looks_numeric(arg[iarg + 1 + nval]))
+      ++nval;
     if (nval != 3)
       error->all(FLERR,
                  "Fix dsph/ground: sine component {} needs 3 numbers (amplitude, frequency [Hz], "
                  "phase [rad]), got {}", arg[iarg], nval);
-    user_amp[c] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    freq[c] = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-    user_phase[c] = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+    const std::string name = std::string("sine ") + arg[iarg];
+    const char *cmd = "Fix dsph/ground";
+    user_amp[c] = DSPHArgs::number(error, FLERR, cmd, name + " amplitude", arg[iarg + 1]);
+    freq[c] = DSPHArgs::number(error, FLERR, cmd, name + " frequency", arg[iarg + 2]);
+    user_phase[c] = DSPHArgs::number(error, FLERR, cmd, name + " phase", arg[iarg + 3]);
     if (!(freq[c] > 0.0))
       error->all(FLERR, "Fix dsph/ground: sine {}: frequency must be > 0 Hz, got {}", arg[iarg],
                  arg[iarg + 2]);
-    if (!std::isfinite(user_amp[c]) || !std::isfinite(user_phase[c]) || !std::isfinite(freq[c]))
-      error->all(FLERR, "Fix dsph/ground: sine {}: values must be finite", arg[iarg]);
     active[c] = 1;
     ++ncomp;
     iarg += 4;
@@ -371,11 +373,8 @@ void FixDSPHGround::read_record()
       try {
         rec = (file_format == 0) ? DSPH::read_peer_at2(in) : DSPH::read_acceleration_columns(in);
       } catch (DSPH::InputError &e) {
-        std::string what = e.what();
-        const std::string prefix = "line " + std::to_string(e.line) + ": ";
-        if (what.compare(0, prefix.size(), prefix) == 0) what.erase(0, prefix.size());
         err = fmt::format("accelerogram file {} (format {}), line {}: {}", file_path, fmtname,
-                          e.line, what);
+                          e.line, e.detail);
       } catch (std::exception &e) {
         err = fmt::format("accelerogram file {} (format {}): {}", file_path, fmtname, e.what());
       }

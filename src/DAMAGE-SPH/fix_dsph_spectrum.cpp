@@ -13,6 +13,7 @@
 
 #include "fix_dsph_spectrum.h"
 
+#include "dsph_args.h"
 #include "dsph_spectrum.h"
 
 #include "arg_info.h"
@@ -63,7 +64,7 @@ FixDSPHSpectrum::FixDSPHSpectrum(LAMMPS *lmp, int narg, char **arg) :
                       "[detrend none|mean|linear] [npeaks K] [append yes|no]";
   if (narg < 6) error->all(FLERR, "Illegal fix dsph/spectrum command: expected {}", usage);
 
-  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  nevery = DSPHArgs::integer(error, FLERR, "Fix dsph/spectrum", "N", arg[3]);
   if (nevery <= 0)
     error->all(FLERR, "Fix dsph/spectrum: sampling interval N must be > 0 steps, got {}", arg[3]);
   filename = arg[4];
@@ -115,7 +116,7 @@ FixDSPHSpectrum::FixDSPHSpectrum(LAMMPS *lmp, int narg, char **arg) :
       else
         error->all(FLERR, "Fix dsph/spectrum: detrend must be none, mean or linear, got '{}'", val);
     } else if (kw == "npeaks") {
-      npeaks = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      npeaks = DSPHArgs::integer(error, FLERR, "Fix dsph/spectrum", "npeaks", arg[iarg + 1]);
       if (npeaks < 1 || npeaks > 1000)
         error->all(FLERR, "Fix dsph/spectrum: npeaks must be between 1 and 1000, got {}", npeaks);
     } else if (kw == "append") {

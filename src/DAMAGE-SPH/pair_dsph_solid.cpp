@@ -9,6 +9,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
+#include "dsph_args.h"
 #include "dsph_artificial_stress.h"
 #include "dsph_compat.h"
 #include "dsph_damage.h"
@@ -26,6 +27,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 
 using namespace LAMMPS_NS;
 using FI = FixDSPHIntegrate;
@@ -101,7 +103,8 @@ void PairDSPHSolid::settings(int narg, char **arg)
     error->all(FLERR, "Illegal pair_style dsph/solid command: expected 'pair_style dsph/solid "
                       "dx [hfac eta] [kernel cubic|wendland] [visc alpha beta|off] "
                       "[artstress eps n|off] [vgrad plain|corrected] [neigh half|full] [flaws seed|off]'");
-  dx = utils::numeric(FLERR, arg[0], false, lmp);
+  const char *cmd = "Pair style dsph/solid";
+  dx = DSPHArgs::number(error, FLERR, cmd, "dx", arg[0]);
   if (dx <= 0.0) error->all(FLERR, "Pair style dsph/solid: particle spacing dx must be > 0, got {}", dx);
 
   int iarg = 1;
@@ -122,7 +125,7 @@ void PairDSPHSolid::settings(int narg, char **arg)
     std::string kw = arg[iarg];
     if (kw == "hfac") {
       need(1, "a value (h/dx)");
-      hfac = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      hfac = DSPHArgs::number(error, FLERR, cmd, "hfac", arg[iarg + 1]);
       if (hfac < 0.8 || hfac > 3.0)
         error->all(FLERR, "Pair style dsph/solid: hfac (h/dx) must be in [0.8, 3], got {}", hfac);
       iarg += 2;
@@ -143,8 +146,8 @@ void PairDSPHSolid::settings(int narg, char **arg)
         iarg += 2;
       } else {
         need(2, "alpha beta, or off");
-        visc_alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        visc_beta = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        visc_alpha = DSPHArgs::number(error, FLERR, cmd, "visc alpha", arg[iarg + 1]);
+        visc_beta = DSPHArgs::number(error, FLERR, cmd, "visc beta", arg[iarg + 2]);
         if (visc_alpha < 0.0 || visc_beta < 0.0)
           error->all(FLERR, "Pair style dsph/solid: visc alpha and beta must be >= 0, got {} {}",
                      visc_alpha, visc_beta);
@@ -157,8 +160,8 @@ void PairDSPHSolid::settings(int narg, char **arg)
         iarg += 2;
       } else {
         need(2, "eps n, or off");
-        art_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        art_n = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+        art_eps = DSPHArgs::number(error, FLERR, cmd, "artstress eps", arg[iarg + 1]);
+        art_n = DSPHArgs::integer(error, FLERR, cmd, "artstress n", arg[iarg + 2]);
         if (art_eps <= 0.0 || art_eps > 1.0)
           error->all(FLERR, "Pair style dsph/solid: artstress eps must be in (0,1], got {}", art_eps);
         if (art_n < 1 || art_n > 12)
@@ -176,7 +179,8 @@ void PairDSPHSolid::settings(int narg, char **arg)
       if (strcmp(arg[iarg + 1], "off") == 0) {
         flaws = 0;
       } else {
-        flaw_seed = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
+        flaw_seed = DSPHArgs::integer(error, FLERR, cmd, "flaws seed", arg[iarg + 1], LLONG_MIN,
+                                      LLONG_MAX);
         if (flaw_seed <= 0)
           error->all(FLERR, "Pair style dsph/solid: flaws seed must be > 0, got {}", arg[iarg + 1]);
         flaws = 1;
@@ -238,33 +242,18 @@ void PairDSPHSolid::read_materials(const char *file, std::vector<DSPH::Material>
     else if (utils::get_potential_units(path, "dsph/solid materials").empty())
       err = fmt::format("materials file {} must declare 'UNITS: si' in its first line", file);
     else {
-      PotentialFileReader reader(lmp, file, "dsph/solid materials");
-      char *line;
-      while ((line = reader.next_line(1))) {
-        Tokenizer words(line);
-        const std::string name = words.next();
-        std::vector<double> values;
-        while (words.has_next()) {
-          std::string tok = words.next();
-          if (!utils::is_double(tok)) {
-            err = fmt::format("materials file {}: material {}: '{}' is not a number", file, name, tok);
-            break;
-          }
-          values.push_back(std::stod(tok));
-        }
-        if (!err.empty()) break;
-        DSPH::Material mat;
-        std::string why = DSPH::make_material(name, values, mat);
-        if (!why.empty()) {
-          err = fmt::format("materials file {}: {}", file, why);
-          break;
-        }
-        for (auto &prev : out)
-          if (prev.name == name) err = fmt::format("materials file {}: material {} is defined twice", file, name);
-        if (!err.empty()) break;
-        out.push_back(mat);
+      // LAMMPS' reader checks the units and logs the DATE; the text is parsed
+      // here, where the line numbers are known
+      { PotentialFileReader check(lmp, file, "dsph/solid materials"); }
+      std::ifstream in(path.c_str());
+      try {
+        out = DSPH::read_materials(in);
+      } catch (DSPH::InputError &e) {
+        if (e.line > 0)
+          err = fmt::format("materials file {}, line {}: {}", file, e.line, e.detail);
+        else
+          err = fmt::format("materials file {} {}", file, e.detail);
       }
-      if (err.empty() && out.empty()) err = fmt::format("materials file {} defines no material", file);
     }
     for (auto &m : out) {
       packed_names += m.name + " ";

@@ -19,10 +19,10 @@ import shutil
 import tempfile
 
 from lmprun import run, check, fail, verify_lines, thermo, SOURCE_DIR
+from dsph_inputs import ground_input as base_input, SOLIDS
 
 SHAKE_DIR = os.path.join(SOURCE_DIR, "examples", "shake")
 ELCENTRO = os.path.join(SOURCE_DIR, "data", "accelerograms", "elcentro_1940_ns.at2")
-SOLIDS = os.path.join(SOURCE_DIR, "potentials", "test_solids.dsph")
 G0 = 9.80665
 
 
@@ -70,32 +70,6 @@ check(abs(bal2["measured"] - bal["measured"]) <= 1e-8 * abs(bal["measured"]),
 # --------------------------------------------------------------------------
 # 2. the ground follows the prescribed motion exactly
 # --------------------------------------------------------------------------
-
-def base_input(fix_args, dt, extra=""):
-    return """
-units           si
-dimension       2
-boundary        s s p
-atom_modify     map array
-lattice         sq 1.0 origin 0.5 0.5 0.0
-region          box block 0 8 -3 5 -0.5 0.5
-create_box      1 box
-create_atoms    1 box
-mass            1 1000.0
-region          gr block INF INF -3 0 INF INF
-group           ground region gr
-pair_style      dsph/solid 1.0 artstress off
-pair_coeff      * * {solids} plate
-fix             int all dsph/integrate
-fix             g ground dsph/ground {fix_args}
-timestep        {dt}
-thermo_style    custom step time f_g f_g[5] f_g[6] f_g[8] f_g[9]
-thermo_modify   norm no
-neighbor        0.3 bin
-neigh_modify    every 1 delay 0 check yes
-{extra}
-""".format(solids=SOLIDS, fix_args=fix_args, dt=dt, extra=extra)
-
 
 def report(tag="end"):
     """print the fix's outputs; dump the ground particles to <tag>.dump"""

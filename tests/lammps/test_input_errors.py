@@ -5,6 +5,7 @@ up stops with the particle, position and step."""
 import os
 import tempfile
 from lmprun import run, check, SOURCE_DIR
+from dsph_inputs import BLOCK_2D
 
 pot = os.path.join(SOURCE_DIR, "potentials", "test_solids.dsph")
 tmp = tempfile.mkdtemp(prefix="dsph_errors_")
@@ -19,16 +20,7 @@ def material_file(name, body, units="si"):
         f.write(body + "\n")
     return path
 
-HEAD = """units {units}
-dimension 2
-boundary p p p
-atom_modify map array
-lattice sq 0.01
-region box block 0 6 0 6 -0.5 0.5
-create_box 1 box
-create_atoms 1 box
-mass 1 0.78
-"""
+HEAD = BLOCK_2D
 PAIR = "pair_style dsph/solid 0.01\n"
 COEFF = "pair_coeff * * {} steel_like\n".format(pot)
 FIX = "fix int all dsph/integrate\n"
@@ -38,7 +30,7 @@ cases = [
     # (what, script tail, expected text in the error)
     ("pair_style without dx", "pair_style dsph/solid\n", "Illegal pair_style dsph/solid command"),
     ("negative dx", "pair_style dsph/solid -0.01\n", "particle spacing dx must be > 0"),
-    ("dx not a number", "pair_style dsph/solid abc\n", "Expected floating point parameter"),
+    ("dx not a number", "pair_style dsph/solid abc\n", "Pair style dsph/solid: argument dx: 'abc' is not a number"),
     ("hfac out of range", "pair_style dsph/solid 0.01 hfac 5\n", "hfac (h/dx) must be in [0.8, 3]"),
     ("unknown kernel", "pair_style dsph/solid 0.01 kernel gauss\n", "unknown kernel 'gauss' (allowed: cubic, wendland)"),
     ("negative viscosity", "pair_style dsph/solid 0.01 visc -1 1\n", "visc alpha and beta must be >= 0"),
@@ -52,7 +44,7 @@ cases = [
     ("no UNITS tag", PAIR + "pair_coeff * * {} a\n".format(material_file("nounits.dsph", "a 1000 1e9 1e9", units=None)), "must declare 'UNITS: si'"),
     ("wrong units", PAIR + "pair_coeff * * {} a\n".format(material_file("metal.dsph", "a 1000 1e9 1e9", units="metal")), "requires metal units but si units are in use"),
     ("column count", PAIR + "pair_coeff * * {} a\n".format(material_file("cols.dsph", "a 1000 1e9 1e9 5")), "has 4 values; expected 3 (rho0 K G), 5 (rho0 K G k m) or 6"),
-    ("non-number", PAIR + "pair_coeff * * {} a\n".format(material_file("nan.dsph", "a 1000 abc 1e9")), "material a: 'abc' is not a number"),
+    ("non-number", PAIR + "pair_coeff * * {} a\n".format(material_file("nan.dsph", "a 1000 abc 1e9")), "nan.dsph, line 2: material a, column 3 (K): 'abc' is not a number"),
     ("non-positive K", PAIR + "pair_coeff * * {} a\n".format(material_file("k0.dsph", "a 1000 0 1e9")), "bulk modulus K must be > 0"),
     ("negative G", PAIR + "pair_coeff * * {} a\n".format(material_file("g.dsph", "a 1000 1e9 -1")), "shear modulus G must be > 0"),
     ("zero G", PAIR + "pair_coeff * * {} a\n".format(material_file("g0.dsph", "a 1000 1e9 0")), "shear modulus G must be > 0"),
@@ -60,7 +52,7 @@ cases = [
     ("Weibull m <= 0", PAIR + "pair_coeff * * {} a\n".format(material_file("m.dsph", "a 1000 1e9 1e9 1e18 0")), "Weibull m must be > 0"),
     ("Weibull k <= 0", PAIR + "pair_coeff * * {} a\n".format(material_file("kw.dsph", "a 1000 1e9 1e9 -1 9")), "Weibull k must be > 0"),
     ("crack speed <= 0", PAIR + "pair_coeff * * {} a\n".format(material_file("cg.dsph", "a 1000 1e9 1e9 1e18 9 0")), "crack speed C_g must be > 0"),
-    ("duplicate material", PAIR + "pair_coeff * * {} a\n".format(material_file("dup.dsph", "a 1000 1e9 1e9\na 1000 1e9 1e9")), "material a is defined twice"),
+    ("duplicate material", PAIR + "pair_coeff * * {} a\n".format(material_file("dup.dsph", "a 1000 1e9 1e9\na 1000 1e9 1e9")), "dup.dsph, line 3: material a is defined twice (first on line 2)"),
     ("vgrad value", "pair_style dsph/solid 0.01 vgrad exact\n", "vgrad must be plain or corrected, got 'exact'"),
     ("neigh value", "pair_style dsph/solid 0.01 neigh both\n", "neigh must be half or full, got 'both'"),
     ("atom outside the fix group", "region half block 0 3 0 6 -0.5 0.5\ngroup left region half\n" + PAIR + COEFF + "fix int left dsph/integrate\n" + RUN, "is not in the fix group left"),

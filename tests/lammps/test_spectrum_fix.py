@@ -178,7 +178,7 @@ V = "variable s equal sin(time)\nvariable a atom x\n"
 cases = [
     ("too few arguments", "fix sp all dsph/spectrum 10 out.dat\n", "Illegal fix dsph/spectrum command: expected fix ID group dsph/spectrum N file value1"),
     ("N not positive", "fix sp all dsph/spectrum 0 out.dat v_s\n", "Fix dsph/spectrum: sampling interval N must be > 0 steps"),
-    ("N not an integer", "fix sp all dsph/spectrum 1.5 out.dat v_s\n", "Expected integer parameter"),
+    ("N not an integer", "fix sp all dsph/spectrum 1.5 out.dat v_s\n", "Fix dsph/spectrum: argument N: '1.5' is not an integer"),
     ("file missing", "fix sp all dsph/spectrum 10 v_s v_s\n", "Fix dsph/spectrum: argument 5 must be the output file name"),
     ("no values", "fix sp all dsph/spectrum 10 out.dat window hann\n", "Fix dsph/spectrum: no values to sample"),
     ("unknown keyword", "fix sp all dsph/spectrum 10 out.dat v_s foo 1\n", "Fix dsph/spectrum: unknown keyword 'foo' (allowed: window, detrend, npeaks, append)"),

@@ -3,6 +3,7 @@
 // records and on the El Centro 1940 N-S record in shared/data.
 
 #include "dsph_accelerogram.h"
+#include "expect_input_error.h"
 
 #include <gtest/gtest.h>
 
@@ -54,19 +55,6 @@ AccelerationRecord read_elcentro()
   }
   std::ifstream in(path.c_str());
   return read_peer_at2(in);
-}
-
-// Runs f, which must throw InputError on `line` with `needle` in its message.
-template <class F> void expect_input_error(F f, int line, const std::string &needle)
-{
-  try {
-    f();
-    ADD_FAILURE() << "no InputError thrown (expected line " << line << ", '" << needle << "')";
-  } catch (const InputError &e) {
-    EXPECT_EQ(e.line, line) << e.what();
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-        << "message '" << e.what() << "' does not contain '" << needle << "'";
-  }
 }
 
 AccelerationRecord at2(const std::string &text)
@@ -197,7 +185,8 @@ TEST(AccelerogramErrors, ColumnsInconsistentCount)
 
 TEST(AccelerogramErrors, ColumnsNonNumberAndEmpty)
 {
-  expect_input_error([] { columns("0.0 1.0\n0.1 1,5\n"); }, 2, "'1,5' in column 2");
+  expect_input_error([] { columns("0.0 1.0\n0.1 1,5\n"); }, 2,
+                     "column 2 (a_x): '1,5' is not a number");
   expect_input_error([] { columns("# only comments\n\n"); }, 2, "no data lines");
 }
 

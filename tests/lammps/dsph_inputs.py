@@ -1,0 +1,47 @@
+"""LAMMPS inputs that several tests build on."""
+
+import os
+from lmprun import SOURCE_DIR
+
+SOLIDS = os.path.join(SOURCE_DIR, "potentials", "test_solids.dsph")
+
+# 6 x 6 plane-strain particles at 0.01 m with the steel_like mass, before
+# any pair style: the start of the input-error checks ({units} to fill in)
+BLOCK_2D = """units {units}
+dimension 2
+boundary p p p
+atom_modify map array
+lattice sq 0.01
+region box block 0 6 0 6 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+mass 1 0.78
+"""
+
+
+def ground_input(fix_args, dt, extra=""):
+    """An 8 x 8 block of the 'plate' material at 1 m spacing whose three
+    bottom rows (group ground) follow fix g dsph/ground `fix_args`."""
+    return """
+units           si
+dimension       2
+boundary        s s p
+atom_modify     map array
+lattice         sq 1.0 origin 0.5 0.5 0.0
+region          box block 0 8 -3 5 -0.5 0.5
+create_box      1 box
+create_atoms    1 box
+mass            1 1000.0
+region          gr block INF INF -3 0 INF INF
+group           ground region gr
+pair_style      dsph/solid 1.0 artstress off
+pair_coeff      * * {solids} plate
+fix             int all dsph/integrate
+fix             g ground dsph/ground {fix_args}
+timestep        {dt}
+thermo_style    custom step time f_g f_g[5] f_g[6] f_g[8] f_g[9]
+thermo_modify   norm no
+neighbor        0.3 bin
+neigh_modify    every 1 delay 0 check yes
+{extra}
+""".format(solids=SOLIDS, fix_args=fix_args, dt=dt, extra=extra)
