@@ -45,3 +45,15 @@ neighbor        0.3 bin
 neigh_modify    every 1 delay 0 check yes
 {extra}
 """.format(solids=SOLIDS, fix_args=fix_args, dt=dt, extra=extra)
+
+
+def material(name, path=SOLIDS):
+    """rho0, K, G (and c_L) of a material, read from the materials file
+    here rather than typed again, so the theory of a test follows the file."""
+    with open(path) as f:
+        for line in f:
+            words = line.split("#", 1)[0].split()
+            if words and words[0] == name:
+                rho0, K, G = (float(w) for w in words[1:4])
+                return {"rho0": rho0, "K": K, "G": G, "cL": ((K + 4.0 * G / 3.0) / rho0) ** 0.5}
+    raise KeyError("material {} is not in {}".format(name, path))

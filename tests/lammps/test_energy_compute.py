@@ -1,8 +1,9 @@
 """compute dsph/energy on a small periodic P-wave (the examples/wave/in.wave
 pattern, 20 particles per wavelength, 200 steps):
 
-- c_E[1] is thermo's ke (norm no) to 1e-12, and is not divided by the atom
-  count under thermo_modify norm yes (the vector is intensive);
+- c_E[1] is sum 1/2 m v^2 of the dumped velocities, summed here, to 1e-12,
+  and is not divided by the atom count under thermo_modify norm yes (the
+  vector is intensive);
 - kinetic + elastic energy is conserved without viscosity (measured 3.7e-4
   of the initial energy over 200 steps at dt = 0.1 h/c_L, falling as dt^2;
   checked at 1e-3); with viscosity kinetic + elastic + dissipated is
@@ -16,14 +17,18 @@ pattern, 20 particles per wavelength, 200 steps):
   work (measured 2.9e-6 of the PE drop; checked at 1e-3);
 - two MPI ranks give the same vector as one;
 - with fix dsph/ground shaking the base of a free block under gravity and
-  viscosity, c_E[5] is the fix's work and the balance
-  KE + elastic + PE + dissipated - work is conserved (measured 7e-6 of the
-  work over 500 steps; checked at 1e-4);
+  viscosity, c_E[5] equals the work integrated here, with the trapezoidal
+  rule over every step, from the analytic ground motion and the force on
+  the ground layer (compute reduce): P = (M_g a_g - F_g) . v_g (measured
+  1.2e-6 apart: the time discretisation of the trapezoid; checked at 5e-6),
+  and the balance KE + elastic + PE + dissipated - work is conserved
+  (measured 7e-6 of the work over 500 steps; checked at 1e-4);
 - bad arguments and a missing pair style stop with errors that name the
   command."""
 
 import math
 import os
+import tempfile
 from lmprun import run, thermo, check, rel, SOURCE_DIR
 
 pot = os.path.join(SOURCE_DIR, "potentials", "test_solids.dsph")
@@ -64,6 +69,8 @@ compute         Eu upper dsph/energy
 thermo_style    custom step ke c_E[1] c_E[2] c_E[3] c_E[4] c_E[5] c_E[6] c_E[7] c_El[1] c_Eu[1] c_El[2] c_Eu[2]
 thermo_modify   norm ${norm} format float %.17g
 thermo          10
+dump            v all custom 10 v.dump id vx vy vz
+dump_modify     v format float %.17g
 run             200
 """
 
@@ -77,10 +84,26 @@ def excursion(values, scale):
 
 
 # --- no viscosity: ke, conservation, groups, damage fraction ---------------
-rows = thermo(run(ENERGY, variables={"visc": "off", "norm": "no"}))[-1]
+def dumped_ke(path):
+    """sum 1/2 M v^2 of every frame of a dump of id vx vy vz"""
+    frames, lines = [], open(path).read().splitlines()
+    for k, line in enumerate(lines):
+        if line.startswith("ITEM: NUMBER OF ATOMS"):
+            n = int(lines[k + 1])
+        elif line.startswith("ITEM: ATOMS"):
+            frames.append(sum(0.5 * M * sum(float(x) ** 2 for x in l.split()[1:4])
+                              for l in lines[k + 1:k + 1 + n]))
+    return frames
+
+
+tmp = tempfile.mkdtemp(prefix="dsph_energy_")
+rows = thermo(run(ENERGY, variables={"visc": "off", "norm": "no"}, cwd=tmp))[-1]
 check(len(rows) == 21, "21 thermo rows over 200 steps")
-worst = max(rel(r["c_E[1]"], r["KinEng"]) for r in rows if r["KinEng"] > 0)
-check(worst < 1e-12, "c_E[1] equals thermo ke (worst relative difference {:.2e})".format(worst))
+ke = dumped_ke(os.path.join(tmp, "v.dump"))
+check(len(ke) == len(rows), "{} dump frames".format(len(ke)))
+worst = max(rel(r["c_E[1]"], k) for r, k in zip(rows, ke) if k > 0)
+check(worst < 1e-12, "c_E[1] is sum 1/2 m v^2 of the dumped velocities (worst relative difference {:.2e})"
+      .format(worst))
 e0 = rows[0]["c_E[1]"]
 check(abs(e0 - 0.5 * M * sum(math.sin(2 * math.pi * i / 20) ** 2 for i in range(20)) * 4) < 1e-12 * e0,
       "initial kinetic energy is sum 1/2 m v^2 of the sine field ({:.15g})".format(e0))
@@ -106,9 +129,10 @@ check(worst < 1e-10, "np=2 gives the serial KE, elastic and total energy (worst 
 
 # --- thermo_modify norm yes: ke is divided by N, the compute is not -------
 rows_n = thermo(run(ENERGY, variables={"visc": "off", "norm": "yes"}))[-1]
-worst = max(rel(r["c_E[1]"], N * r["KinEng"]) for r in rows_n if r["KinEng"] > 0)
-check(worst < 1e-12, "norm yes: c_E[1] stays a total (= N * ke, worst {:.2e})".format(worst))
-check(rows_n[-1]["c_E[2]"] == rows[-1]["c_E[2]"], "norm yes: c_E[2] is not normalised")
+check(all(a["c_E[" + k + "]"] == b["c_E[" + k + "]"] for a, b in zip(rows_n, rows) for k in "1247"),
+      "norm yes: c_E[1], [2], [4], [7] are the totals of the norm no run, not divided by N")
+check(abs(rows_n[0]["KinEng"] * N - rows[0]["KinEng"]) < 1e-12 * rows[0]["KinEng"],
+      "while thermo ke is divided by N = {}".format(N))
 
 # --- viscosity: KE + elastic + dissipated conserved ------------------------
 rows_v = thermo(run(ENERGY, variables={"visc": "1.0 2.0", "norm": "no"}))[-1]
@@ -195,15 +219,24 @@ fix grav all gravity 9.81 vector 0 -1 0
 timestep 2.0e-7
 compute E all dsph/energy
 variable bal equal c_E[7]+c_E[4]-c_E[5]
-thermo_style custom step c_E[1] c_E[4] c_E[5] f_gr v_bal
+compute fb base reduce sum fx
+variable Mg equal mass(base)
+thermo_style custom step time c_E[1] c_E[4] c_E[5] v_bal c_fb v_Mg
 thermo_modify norm no format float %.17g
-thermo 50
+thermo 1
 run 500
 """.replace("POT", pot)
 rows_w = thermo(run(GROUND))[-1]
 work = rows_w[-1]["c_E[5]"]
 check(work > 100 * rows_w[0]["v_bal"], "the ground does work on the block ({:.6g})".format(work))
-check(all(r["c_E[5]"] == r["f_gr"] for r in rows_w), "c_E[5] is the work of fix dsph/ground")
+# from rest, phase 0: a = A sin wt, v = A/w (1 - cos wt)
+A, W = 2.0e5, 2.0 * math.pi * 5000.0
+power = [(r["v_Mg"] * A * math.sin(W * r["Time"]) - r["c_fb"]) * A / W * (1.0 - math.cos(W * r["Time"]))
+         for r in rows_w]
+wtrap = sum(0.5 * (p0 + p1) * (r1["Time"] - r0["Time"])
+            for p0, p1, r0, r1 in zip(power, power[1:], rows_w, rows_w[1:]))
+check(rel(work, wtrap) < 5e-6, "c_E[5] = {:.10g} J is the work integrated from the ground motion and "
+      "the force on the ground, {:.10g} J (rel {:.2e} < 5e-6)".format(work, wtrap, rel(work, wtrap)))
 bal = [r["v_bal"] for r in rows_w]
 exc = excursion(bal, work)
 check(exc < 1e-4, "KE + elastic + PE + dissipated - work conserved: excursion {:.2e} of the work".format(exc))

@@ -1,8 +1,9 @@
 """fix dsph/ground: prescribed ground motion and the work it does.
 
 1. energy balance of the base-shaken block (examples/shake/in.shake):
-   W = d(KE + E_el + PE) + E_diss to < 1 %, without and with gravity, and the
-   same on 2 MPI ranks;
+   W = d(KE + E_el + PE) + E_diss, without and with gravity and for the El
+   Centro record, to 5 times the measured error (the balance is exact but
+   for the time discretisation), and the same work on 2 MPI ranks;
 2. the ground particles follow the analytic motion exactly (sine: every
    amplitude kind and start, positions x - x_ref and velocities);
 3. the El Centro record read through the fix gives the ground velocity and
@@ -39,27 +40,30 @@ def shake(np=1, **variables):
     return v, float(m.group(1)) if m else None, out
 
 
+# measured rel_error: 8.1e-8 (sine), 2.9e-6 (sine, g = 9.81), 1.7e-9 (El
+# Centro, 0.6 s); the tolerances are 5 times these
+TOL_SINE, TOL_GRAVITY, TOL_ELCENTRO = 4e-7, 1.5e-5, 1e-8
+
 bal, dmax, out = shake()
-check(bal["rel_error"] < 1e-2,
-      "shake energy balance: W = {:.6g} J vs dE + E_diss = {:.6g} J, rel_error {:.2e} < 1e-2"
-      .format(bal["measured"], bal["expected"], bal["rel_error"]), out)
+check(bal["rel_error"] < TOL_SINE,
+      "shake energy balance: W = {:.9g} J vs dE + E_diss = {:.9g} J, rel_error {:.2e} < {}"
+      .format(bal["measured"], bal["expected"], bal["rel_error"], TOL_SINE), out)
 check(bal["measured"] > 0.0, "the ground does positive work on the body")
+# the same balance with the energies of compute dsph/energy instead of thermo ke and pe
 balc = verify_lines(out).get("shake_energy_balance_compute")
-check(balc is not None and abs(balc["measured"] - bal["measured"]) <= 1e-6 * abs(bal["measured"])
-      and balc["rel_error"] < 1e-2,
-      "compute dsph/energy: [5] is the work of the fix and its balance closes ({})".format(balc),
-      out)
+check(balc is not None and balc["rel_error"] < TOL_SINE,
+      "compute dsph/energy: its KE + E_el + E_diss balance the work too ({})".format(balc), out)
 check(dmax == 0.0, "no damage at this amplitude (max D = {})".format(dmax), out)
 
 bal_g, _, out = shake(g=9.81)
-check(bal_g["rel_error"] < 1e-2,
-      "shake energy balance with gravity: W = {:.6g} J vs {:.6g} J, rel_error {:.2e} < 1e-2"
-      .format(bal_g["measured"], bal_g["expected"], bal_g["rel_error"]), out)
+check(bal_g["rel_error"] < TOL_GRAVITY,
+      "shake energy balance with gravity: W = {:.9g} J vs {:.9g} J, rel_error {:.2e} < {}"
+      .format(bal_g["measured"], bal_g["expected"], bal_g["rel_error"], TOL_GRAVITY), out)
 
 bal_ec, _, out = shake(motion="file", tend=0.6)
-check(bal_ec["rel_error"] < 1e-2,
-      "shake energy balance, El Centro record (0.6 s): W = {:.6g} J vs {:.6g} J, rel_error {:.2e}"
-      .format(bal_ec["measured"], bal_ec["expected"], bal_ec["rel_error"]), out)
+check(bal_ec["rel_error"] < TOL_ELCENTRO,
+      "shake energy balance, El Centro record (0.6 s): W = {:.9g} J vs {:.9g} J, rel_error {:.2e} < {}"
+      .format(bal_ec["measured"], bal_ec["expected"], bal_ec["rel_error"], TOL_ELCENTRO), out)
 
 bal2, _, out = shake(np=2)
 check(abs(bal2["measured"] - bal["measured"]) <= 1e-8 * abs(bal["measured"]),

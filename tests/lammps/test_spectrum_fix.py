@@ -12,11 +12,15 @@
   `run 0` adds nothing and prints nothing;
 - two MPI ranks report the same peaks;
 - too short a run warns and writes no file;
-- bad arguments stop with errors that name the command."""
+- bad arguments stop with errors that name the command;
+- in the SPH example (examples/spectrum) the peaks of a standing P-wave are
+  at c_L / lambda and twice that, c_L from the materials file, within the
+  stated SPH dispersion."""
 
 import os
 import tempfile
 from lmprun import run, check, fail, verify_lines, SOURCE_DIR
+from dsph_inputs import material
 
 HEAD = """units lj
 atom_style atomic
@@ -210,21 +214,25 @@ check("Fix dsph/spectrum sp: cannot open output file /nonexistent/dir/psd.dat" i
 
 # --- SPH end to end: examples/spectrum/in.spectrum ------------------------
 # The modal amplitude of a standing P-wave (20 particles per wavelength)
-# peaks at the frequency the zero crossings of examples/wave/in.wave measure
-# at the same resolution (both 2.3 % below c_L/lambda: SPH dispersion), and
-# its kinetic energy at twice that.
+# peaks at the analytic frequency c_L / lambda (c_L of steel_like, read from
+# the materials file here) less the SPH dispersion at this resolution, and
+# its kinetic energy at twice that. Measured: both 2.35 % below (the zero
+# crossings of examples/wave at ppw 20 give 2.3 %); checked: below, and
+# within 3.5 % (1.5 times the measured offset; the bin is 5 % of f0).
+steel = material("steel_like")
 ex = os.path.join(SOURCE_DIR, "examples")
 with open(os.path.join(ex, "spectrum", "in.spectrum")) as f:
     text = f.read().replace("../../potentials/", os.path.join(SOURCE_DIR, "potentials") + "/")
 tmp4 = tempfile.mkdtemp(prefix="dsph_spectrum_")
 out = run(text, cwd=tmp4)
 s = verify_lines(out)["wave_spectrum"]
-w = verify_lines(run(os.path.join(ex, "wave", "in.wave"), cwd=os.path.join(ex, "wave"),
-                     variables={"ppw": 20}))["wave_speed"]
-f_cross = w["measured"] / (20 * 0.01)
-check(abs(s["mode"] - f_cross) < 0.25 * s["df"],
-      "SPH wave: spectral peak {:.6g} Hz = zero-crossing frequency {:.6g} Hz within a quarter bin ({:.4g} Hz)".format(
-          s["mode"], f_cross, s["df"]))
+check(all(s[c] == steel[c] for c in ("rho0", "K", "G")),
+      "in.spectrum: rho0, K, G of the input are steel_like's in the materials file")
+f0 = steel["cL"] / s["lambda"]
+for key, f, what in (("mode", f0, "modal amplitude"), ("ke", 2.0 * f0, "kinetic energy c_E[1]")):
+    off = (s[key] - f) / f
+    check(-0.035 < off < 0.0, "SPH wave: {} peaks at {:.6g} Hz, {:.2%} from {} = {:.6g} Hz "
+          "(within -3.5 %)".format(what, s[key], off, "c_L/lambda" if key == "mode" else "2 c_L/lambda", f))
 check(abs(s["ke"] - 2 * s["mode"]) < 0.25 * s["df"],
-      "kinetic energy c_E[1] peaks at twice the mode frequency ({:.6g} Hz)".format(s["ke"]))
+      "kinetic energy peaks at twice the mode frequency ({:.6g} Hz) within a quarter bin".format(s["ke"]))
 check(os.path.exists(os.path.join(tmp4, "spectrum.dat")), "example writes spectrum.dat")
