@@ -34,6 +34,21 @@ COLS = ("t Dfrac_dam KE_dam KE_base KE_solid Eel_dam Eel_base Eel_solid PE_all W
         "Evisc Efrac residual vM_max_dam vM_max_base atoms opened").split()
 
 
+# where damage starts: near the neck (the paper's first crack), in the upper
+# dam above it, near the dam-base interface (the paper's late crack), or
+# elsewhere in the lower dam
+REGIONS = ("neck", "upper", "interface", "lower")
+NECK = (19.25, 66.5)
+
+
+def region_of(x, y):
+    r = np.full(len(x), "lower", dtype=object)
+    r[y > NECK[1]] = "upper"
+    r[y < 8.0] = "interface"
+    r[np.hypot(x - NECK[0], y - NECK[1]) < 12.0] = "neck"
+    return r
+
+
 def read_series(path):
     data = np.loadtxt(path, comments="#", ndmin=2)
     return {name: data[:, k] for k, name in enumerate(COLS[: data.shape[1]])}
@@ -122,8 +137,11 @@ def measure(tag, period=0.1):
         for step, fr in read_dump(tag + ".dump"):
             hit = (fr["d_dsph_damage"] > 0) & (fr["type"] == 1)
             if hit.any():
-                out["first_damage_site"] = (float(np.mean(fr["x"][hit])), float(np.mean(fr["y"][hit])))
+                x, y = fr["x"][hit], fr["y"][hit]
+                out["first_damage_site"] = (float(np.mean(x)), float(np.mean(y)))
                 out["first_damage_n"] = int(hit.sum())
+                r = region_of(x, y)
+                out["first_damage_regions"] = {k: float(np.mean(r == k)) for k in REGIONS}
                 break
     try:
         pk = read_peaks(tag + "_spectrum.dat")
@@ -135,6 +153,8 @@ def measure(tag, period=0.1):
 
 
 def fmt(v):
+    if isinstance(v, dict):
+        return " ".join("{}:{}".format(k, fmt(x)) for k, x in v.items())
     if isinstance(v, (list, tuple)):
         return "(" + ", ".join(fmt(x) for x in v) + ")"
     if isinstance(v, float):

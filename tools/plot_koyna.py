@@ -55,14 +55,14 @@ def panel_row(fig, axes, frames, value, label, cmap, vmin, vmax, scale=1.0):
                         linewidths=0)
         ax.set_title("t = {:.2f} s".format(t), fontsize=9)
         ax.set_aspect("equal")
-        ax.set_xlim(-40, 110)
-        ax.set_ylim(-22, 112)
+        ax.set_xlim(-12, 82)     # the dam and the base beneath it
+        ax.set_ylim(-18, 106)
         ax.set_xticks([])
         ax.set_yticks([])
     for ax in axes[len(frames):]:
         ax.axis("off")
     if sc is not None:
-        cb = fig.colorbar(sc, ax=list(axes), shrink=0.9, pad=0.01)
+        cb = fig.colorbar(sc, ax=list(axes), fraction=0.03, pad=0.01)
         cb.set_label(label)
 
 
@@ -70,18 +70,17 @@ def speed(fr):
     return np.hypot(fr["vx"], fr["vy"])
 
 
-def fig_frames(tag, outdir, series, times, rows, name, ncol):
+def fig_frames(tag, outdir, series, times, rows, name):
+    """One row of panels per quantity, one panel per instant."""
     frames = frames_at(tag, times, series["t"])
     if not frames:
         return None
-    nrow = len(rows) * int(np.ceil(len(frames) / ncol))
-    fig, axes = plt.subplots(nrow, ncol, figsize=(2.3 * ncol + 1.2, 2.2 * nrow), dpi=110, squeeze=False)
-    per = int(np.ceil(len(frames) / ncol))
+    ncol = len(frames)
+    fig, axes = plt.subplots(len(rows), ncol, figsize=(1.45 * ncol + 1.2, 2.05 * len(rows) + 0.2),
+                             dpi=110, squeeze=False)
+    fig.subplots_adjust(left=0.01, right=0.93, bottom=0.02, top=0.9, wspace=0.05, hspace=0.25)
     for r, (value, label, cmap, vmin, vmax, scale) in enumerate(rows):
-        for block in range(per):
-            chunk = frames[block * ncol:(block + 1) * ncol]
-            ax_row = axes[r * per + block]
-            panel_row(fig, ax_row, chunk, value, label, cmap, vmin, vmax, scale)
+        panel_row(fig, axes[r], frames, value, label, cmap, vmin, vmax, scale)
     path = os.path.join(outdir, "{}_{}.png".format(tag, name))
     fig.savefig(path)
     plt.close(fig)
@@ -171,13 +170,13 @@ def main():
     vm = ("von Mises stress [MPa]", "viridis")
     made = [
         fig_frames(a.tag, a.outdir, s, EARLY_TIMES,
-                   [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, 70, 1e-6)], "fig2_early_waves", 4),
+                   [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, 70, 1e-6)], "fig2_early_waves"),
         fig_frames(a.tag, a.outdir, s, FRACTURE_TIMES,
                    [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, 70, 1e-6),
                     (lambda f: f["d_dsph_damage"], "damage D", "inferno", 0, 1, 1.0)],
-                   "fig3_fracture", 5),
+                   "fig3_fracture"),
         fig_frames(a.tag, a.outdir, s, FRACTURE_TIMES,
-                   [(speed, "velocity magnitude [m/s]", "plasma", 0, 10, 1.0)], "fig6_velocity", 5),
+                   [(speed, "velocity magnitude [m/s]", "plasma", 0, 10, 1.0)], "fig6_velocity"),
         fig_damage(a.tag, a.outdir, s),
         fig_energy(a.tag, a.outdir, s, "KE", "fig5_kinetic", "kinetic energy",
                    (0.5, 10.0, 19.8, 30.1, 40.2)),

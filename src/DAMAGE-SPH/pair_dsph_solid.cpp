@@ -14,6 +14,7 @@
 #include "dsph_compat.h"
 #include "dsph_damage.h"
 #include "dsph_elastic.h"
+#include "dsph_fracture_energy.h"
 #include "dsph_principal.h"
 #include "dsph_viscosity.h"
 #include "error.h"
@@ -455,10 +456,12 @@ void PairDSPHSolid::compute(int eflag, int vflag)
   else
     eval_passes<DSPH::WendlandC2>(advance);
 
-  // elastic strain energy of the (advanced) state as the pair energy
+  // elastic strain energy of the acting stress of the (advanced) state as
+  // the pair energy
   if (eflag) {
     int *type = atom->type;
     double *rho = integrator->scalar(FI::RHO), *rmass = atom->rmass, *mass = atom->mass;
+    double *D = integrator->scalar(FI::DAMAGE);
     double **S = integrator->tensor(FI::STRESS);
     for (int i = 0; i < atom->nlocal; ++i) {
       const int im = map[type[i]];
@@ -466,8 +469,8 @@ void PairDSPHSolid::compute(int eflag, int vflag)
       const DSPH::Material &mat = materials[im];
       const double vol = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
       const double e = vol *
-          DSPH::elastic_energy_density(DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i], mat.K,
-                                       mat.G);
+          DSPH::damaged_energy_density(DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i], D[i],
+                                       mat.K, mat.G);
       if (eflag_global) eng_vdwl += e;
       if (eflag_atom) eatom[i] += e;
     }

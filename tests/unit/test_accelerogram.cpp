@@ -1,6 +1,6 @@
 // Unit tests of dsph_accelerogram.h: file readers, exact integration of the
 // piecewise-linear acceleration, peaks, baseline correction, on analytic
-// records and on the El Centro 1940 N-S record in shared/data.
+// records and on the El Centro 1940 N-S record in data/accelerograms.
 
 #include "dsph_accelerogram.h"
 #include "expect_input_error.h"
@@ -21,36 +21,22 @@ namespace {
 
 const double PI = 3.14159265358979323846;
 
-// The shared/ folder beside the repository holds the test data.  It is found
-// through $DSPH_SHARED_DATA, else relative to the working directory (the repo
-// root, build/ or build/tests/), else relative to this source file.
-std::string find_shared_data(const std::string &name, std::string &tried)
+// The repository's copy of the record (data/accelerograms), found from the
+// source directory CMake passes in, so a clone needs nothing beside it.
+std::string find_record(const std::string &name, std::string &tried)
 {
-  std::vector<std::string> dirs;
-  const char *env = std::getenv("DSPH_SHARED_DATA");
-  if (env && *env) dirs.push_back(env);
-  dirs.push_back("../shared/data");
-  dirs.push_back("../../shared/data");
-  dirs.push_back("../../../shared/data");
-  std::string here(__FILE__);
-  const std::size_t slash = here.find_last_of('/');
-  if (slash != std::string::npos) dirs.push_back(here.substr(0, slash) + "/../../../shared/data");
-  for (std::size_t i = 0; i < dirs.size(); ++i) {
-    const std::string path = dirs[i] + "/" + name;
-    tried += "\n  " + path;
-    std::ifstream f(path.c_str());
-    if (f.good()) return path;
-  }
-  return std::string();
+  const std::string path = std::string(DSPH_SOURCE_DIR) + "/data/accelerograms/" + name;
+  tried += "\n  " + path;
+  std::ifstream f(path.c_str());
+  return f.good() ? path : std::string();
 }
 
 AccelerationRecord read_elcentro()
 {
   std::string tried;
-  const std::string path = find_shared_data("elcentro_1940_ns.at2", tried);
+  const std::string path = find_record("elcentro_1940_ns.at2", tried);
   if (path.empty()) {
-    ADD_FAILURE() << "test data elcentro_1940_ns.at2 not found; set DSPH_SHARED_DATA to the "
-                     "shared/data folder. Tried:" << tried;
+    ADD_FAILURE() << "test data elcentro_1940_ns.at2 not found. Tried:" << tried;
     return AccelerationRecord();
   }
   std::ifstream in(path.c_str());
