@@ -342,8 +342,9 @@ void FixDSPHIntegrate::check_runaway()
       error->one(FLERR,
                  "Fix dsph/integrate: runaway particle at step {}: particle {} at "
                  "({:.6g} {:.6g} {:.6g}) has |v| = {:.6g} m/s (sound speed c_L {:.6g}) and moved "
-                 "{:.6g} m in one step (neighbor skin {:.6g}); the timestep {:.6g} is too large "
-                 "(stable limit {:.6g}) or the input drives it",
+                 "{:.6g} m in one step (neighbor skin {:.6g}: neighbours are missed); the timestep "
+                 "{:.6g} is too large (stable limit {:.6g}), the skin too small (neighbor command) "
+                 "or the input drives it",
                  update->ntimestep, atom->tag[i], x[i][0], x[i][1], x[i][2], vmag, cL, vmag * dt,
                  skin, dt, dt_stable);
   }

@@ -64,7 +64,12 @@ cases = [
     ("two integrators", PAIR + COEFF + FIX + "fix int2 all dsph/integrate\n", "only one instance is allowed"),
     ("no integrator", PAIR + COEFF + RUN, "requires fix dsph/integrate"),
     ("fix without pair", "pair_style zero 0.03\npair_coeff * *\n" + FIX + RUN, "requires pair_style dsph/solid"),
-    ("blow-up", PAIR + COEFF + FIX + "velocity all create 1.0 1 dist gaussian\nvariable vx atom 300*random(-1,1,7)\nvelocity all set v_vx 0 0\ntimestep 1e-5\nrun 200\n",
+    # 15x the stable step, let through by dt_max_ratio 0: a particle runs away
+    # within two steps and is caught before the neighbour build
+    ("blow-up", PAIR + COEFF + "neighbor 0.01 bin\nfix int all dsph/integrate dt_max_ratio 0\n" + "velocity all create 1.0 1 dist gaussian\nvariable vx atom 300*random(-1,1,7)\nvelocity all set v_vx 0 0\ntimestep 1e-5\nrun 200\n",
+     "Fix dsph/integrate: runaway particle at step"),
+    # a stable step, but a density band so tight that the random motion leaves it
+    ("density out of band", PAIR + COEFF + "fix int all dsph/integrate density_band 0.9999 1.0001\n" + "variable vx atom 30*random(-1,1,7)\nvelocity all set v_vx 0 0 units box\ntimestep 5e-7\nrun 200\n",
      "simulation blew up at step"),
 ]
 
