@@ -18,7 +18,6 @@
 #include <cctype>
 #include <cerrno>
 #include <cfloat>
-#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -94,7 +93,6 @@ inline NumberProblem parse_double(const std::string &text, double &value)
   if (!parse_detail::decimal_syntax(text, nonzero))
     return parse_detail::looks_non_finite(text) ? NumberProblem::NotFinite
                                                 : NumberProblem::NotANumber;
-  errno = 0;
   const double v = std::strtod(text.c_str(), nullptr);
   if (!std::isfinite(v)) return NumberProblem::Overflow;
   if (nonzero && std::fabs(v) < DBL_MIN) return NumberProblem::Underflow;

@@ -59,7 +59,7 @@ cases = [
      "material bad has 4 values; expected 3 (rho0 K G), 5 (rho0 K G k m) or 6 (rho0 K G k m C_g)"),
     ("7 values", "bad 2400.0 16.7e9 8.1e9 1.0e28 6.0 1354.0 1.0\n", "bad", "material bad has 7 values"),
     ("2 values", "bad 2400.0 16.7e9\n", "bad", "material bad has 2 values"),
-    ("a word for m", "bad 2400.0 16.7e9 8.1e9 1.0e28 six\n", "bad", "material bad: 'six' is not a number"),
+    ("a word for m", "bad 2400.0 16.7e9 8.1e9 1.0e28 six\n", "bad", "material bad, column 6 (m): 'six' is not a number"),
     # a bad line stops pair_coeff even when another material of the file is requested
     ("bad line next to a good one", GOOD + "bad 2400.0 16.7e9 8.1e9 1.0e28 0.0\n", "gk_ok",
      "material bad: Weibull m must be > 0"),
