@@ -4,8 +4,11 @@
 Usage (after runs of examples/koyna/koyna.in with -var tag NAME):
   /usr/bin/python3 tools/koyna_calibration.py NAME=LABEL [NAME=LABEL ...]
 
-Prints a Markdown table: one row per run, the measured findings and a score,
-the number of findings that match the paper within the tolerances below.
+Prints a Markdown table: one row per run, the measured findings and a score:
+first the paper's main finding, where and when the first crack starts (time
+and site, 2 criteria), then its magnitudes (8 criteria), each the number
+matched within the tolerances below. The calibrated reading is the best in
+magnitudes among the readings that match the first crack.
 """
 
 import math
@@ -78,7 +81,7 @@ def row(label, m, wall=None):
         g(m["early_vm"], 1e6),
         ", ".join("{:.0f}".format(p) for p in (m.get("ke_peaks") or [])),
         ", ".join("{:.0f}".format(p) for p in (m.get("eel_peaks") or [])),
-        "{}/{}".format(sum(hits), len(hits)),
+        "{}/2 + {}/{}".format(sum(hits[:2]), sum(hits[2:]), len(hits) - 2),
         "-" if wall is None else "{:d}".format(wall),
     ]
     return "| " + " | ".join(cells) + " |"
@@ -97,7 +100,7 @@ def main():
         tag, label = spec.split("=", 1) if "=" in spec else (spec, spec)
         print(row(label, measure(tag), wall_time(tag)))
     print()
-    print("Score: findings matched, out of {}: ".format(len(CRITERIA)) +
+    print("Score: first crack (time, site) matched out of 2 + magnitudes matched out of {}: ".format(len(CRITERIA) - 2) +
           "; ".join("{} {}".format(n, d) for n, _, d in CRITERIA) + ".")
 
 

@@ -7,7 +7,7 @@ Usage (from examples/koyna, after the run; Debian's python3 with matplotlib):
 Reads TAG_series.dat, TAG.dump and TAG_spectrum.dat (TAG defaults to koyna)
 and writes into DIR (default: the current folder):
   TAG_fig2_early_waves.png   von Mises stress of the early waves (0-70 MPa)
-  TAG_fig3_fracture.png      von Mises stress and damage at the paper's instants
+  TAG_fig3_fracture.png      von Mises stress (0-300 MPa, --vmax) and damage at the paper's instants
   TAG_fig4_damage.png        damage fraction of the dam against time
   TAG_fig5_kinetic.png       kinetic energy (dam, base, total, cycle mean) and its PSD
   TAG_fig6_velocity.png      velocity magnitude at the paper's instants
@@ -134,7 +134,7 @@ def fig_damage(tag, outdir, s):
     return path
 
 
-def movie(tag, outdir, s, every=2):
+def movie(tag, outdir, s, vmax, every=2):
     if not shutil.which("ffmpeg"):
         print("plot_koyna: ffmpeg not found, no movie")
         return None
@@ -147,7 +147,7 @@ def movie(tag, outdir, s, every=2):
             continue
         fig, axes = plt.subplots(1, 2, figsize=(9, 4), dpi=90, squeeze=False)
         panel_row(fig, axes[0][:1], [(k * cadence, fr)], lambda f: f["c_sig[2]"], "von Mises [MPa]",
-                  "viridis", 0, 70, 1e-6)
+                  "viridis", 0, vmax, 1e-6)
         panel_row(fig, axes[0][1:], [(k * cadence, fr)], lambda f: f["d_dsph_damage"], "damage D",
                   "inferno", 0, 1)
         fig.savefig(os.path.join(tmp, "f{:05d}.png".format(n)))
@@ -165,14 +165,17 @@ def main():
     p.add_argument("tag", nargs="?", default="koyna")
     p.add_argument("--outdir", default=".")
     p.add_argument("--movie", action="store_true")
+    p.add_argument("--vmax", type=float, default=300.0,
+                   help="top of the von Mises colour scale of the fracture frames [MPa]")
     a = p.parse_args()
     s = read_series(a.tag + "_series.dat")
     vm = ("von Mises stress [MPa]", "viridis")
     made = [
         fig_frames(a.tag, a.outdir, s, EARLY_TIMES,
                    [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, 70, 1e-6)], "fig2_early_waves"),
+        # during fracture the stresses reach the damage threshold (0.29 GPa)
         fig_frames(a.tag, a.outdir, s, FRACTURE_TIMES,
-                   [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, 70, 1e-6),
+                   [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, a.vmax, 1e-6),
                     (lambda f: f["d_dsph_damage"], "damage D", "inferno", 0, 1, 1.0)],
                    "fig3_fracture"),
         fig_frames(a.tag, a.outdir, s, FRACTURE_TIMES,
@@ -183,7 +186,7 @@ def main():
         fig_energy(a.tag, a.outdir, s, "Eel", "fig7_elastic", "elastic energy", (10.0, 20.0)),
     ]
     if a.movie:
-        made.append(movie(a.tag, a.outdir, s))
+        made.append(movie(a.tag, a.outdir, s, a.vmax))
     for m in made:
         if m:
             print("plot_koyna: wrote", m)

@@ -21,6 +21,7 @@
 
 #include "atom.h"
 #include "domain.h"
+#include "dsph_args.h"
 #include "dsph_compat.h"
 #include "dsph_fracture_energy.h"
 #include "error.h"
@@ -53,7 +54,9 @@ ComputeDSPHEnergy::ComputeDSPHEnergy(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "origin") == 0) {
       if (iarg + 4 > narg)
         error->all(FLERR, "Compute dsph/energy: keyword origin needs three values (x y z)");
-      for (int k = 0; k < 3; ++k) origin[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      static const char *const names[3] = {"origin x", "origin y", "origin z"};
+      for (int k = 0; k < 3; ++k)
+        origin[k] = DSPHArgs::number(error, FLERR, "Compute dsph/energy", names[k], arg[iarg + 1 + k]);
       iarg += 4;
     } else
       error->all(FLERR, "Compute dsph/energy: unknown keyword '{}' (allowed: origin)", arg[iarg]);

@@ -249,7 +249,9 @@ cases = [
     ("origin needs three values", HEAD + "compute E all dsph/energy origin 1 2\n",
      "Compute dsph/energy: keyword origin needs three values"),
     ("origin not a number", HEAD + "compute E all dsph/energy origin 1 2 abc\n",
-     "Expected floating point parameter"),
+     "Compute dsph/energy: argument origin z: 'abc' is not a number"),
+    ("origin overflow", HEAD + "compute E all dsph/energy origin 1e999 0 0\n",
+     "Compute dsph/energy: argument origin x: '1e999'"),
     ("unknown group", HEAD + "compute E nosuchgroup dsph/energy\n", "Could not find compute group ID"),
     ("no dsph/solid pair style", """units si
 dimension 2

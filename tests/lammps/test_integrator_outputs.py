@@ -77,7 +77,8 @@ check(rel(row[10], l1) < 1e-10, "undamaged max principal {:.6g} = {:.6g}".format
 cL = math.sqrt((K + 4 * G / 3) / RHO0)
 h = 1.25 * 0.01
 base = HEAD + "pair_style dsph/solid 0.01\npair_coeff * * {} gk_rock_elastic\n".format(pot)
-out = run(base + "fix int all dsph/integrate\ntimestep 1e-5\nrun 0\n")
+# 1.8x the stable step: a warning (from 3x on it is an error, test_runaway.py)
+out = run(base + "fix int all dsph/integrate\ntimestep 2e-6\nrun 0\n")
 check("exceeds the stable limit" in out, "a fixed timestep above cfl h/c_L warns")
 out = run(base + "fix int all dsph/integrate\ntimestep 1e-7\nrun 0\n")
 check("exceeds the stable limit" not in out, "a stable fixed timestep does not warn")
