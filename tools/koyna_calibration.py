@@ -77,6 +77,7 @@ def row(label, m, wall=None):
         site,
         g(m["dfrac_037"]), g(m["dfrac_044"]), g(m["dfrac_end"]),
         g(m["ke_mean_max"], 1e6) + " @ " + g(m["ke_mean_max_t"], fmt="{:.2f}"),
+        g(m["ke_dam_mean_max"], 1e6),
         g(m["eel_range"][0], 1e6) + "-" + g(m["eel_range"][1], 1e6),
         g(m["early_vm"], 1e6),
         ", ".join("{:.0f}".format(p) for p in (m.get("ke_peaks") or [])),
@@ -91,10 +92,10 @@ def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
     print("| reading | first damage [s] | site (main region) | D 0.37 s | D 0.44 s | D end | "
-          "KE cycle-mean max [MJ] @ t [s] | E_el 5-95 % [MJ] | early von Mises [MPa] | "
+          "KE cycle-mean max [MJ] @ t [s] | of it, dam [MJ] | E_el 5-95 % [MJ] | early von Mises [MPa] | "
           "KE peaks [Hz] | E_el peaks [Hz] | score | wall [s] |")
-    print("|" + " --- |" * 13)
-    print("| paper | 0.09 | neck | 0.08 | 0.12 | 0.12 (plateau) | 226 @ 0.35 | 253-313 | 70 (colour scale) | "
+    print("|" + " --- |" * 14)
+    print("| paper | 0.09 | neck | 0.08 | 0.12 | 0.12 (plateau) | 226 @ 0.35 | - | 253-313 | 70 (colour scale) | "
           "0.5, 10, 19.8, 30.1, 40.2 | 10, 20 | - | - |")
     for spec in sys.argv[1:]:
         tag, label = spec.split("=", 1) if "=" in spec else (spec, spec)

@@ -116,6 +116,10 @@ def measure(tag, period=0.1):
     out["ke_mean_max"] = float(km[k])
     out["ke_mean_max_t"] = float(tm[k])
     out["ke_mean_at_1.6"] = at(tm, km, 1.6)
+    tq, kq = tm[tm >= 0.6], km[tm >= 0.6]
+    out["ke_mean_min_late"] = (float(np.min(kq)), float(tq[np.argmin(kq)])) if len(kq) else (float("nan"),) * 2
+    td, kd = cycle_mean(t, s["KE_dam"], period)
+    out["ke_dam_mean_max"] = float(np.max(kd))
     late = t >= 0.1
     e = s["Eel_solid"][late] if late.any() else s["Eel_solid"]
     out["eel_range"] = (float(np.percentile(e, 5)), float(np.percentile(e, 95)))

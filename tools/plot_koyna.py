@@ -125,7 +125,7 @@ def fig_damage(tag, outdir, s):
     ax.plot(s["t"], s["Dfrac_dam"], lw=1.4, label="this run")
     ax.plot([0.09, 0.37, 0.44], [0.0, 0.08, 0.12], "ko", ms=5, label="paper: first damage, B, C")
     ax.set_xlabel("simulated time t [s]")
-    ax.set_ylabel("damage fraction of the dam (volume mean D)")
+    ax.set_ylabel("damage fraction of the dam")
     ax.legend(frameon=False, fontsize=8)
     fig.tight_layout()
     path = os.path.join(outdir, "{}_fig4_damage.png".format(tag))

@@ -27,6 +27,8 @@ CASES=(
   "v6_m3|velocity 6 m/s, k per m3|-var kind velocity -var A 6.0 -var kunits m3"
   "v8_m3|velocity 8 m/s, k per m3|-var kind velocity -var A 8.0 -var kunits m3"
   "v11_m3|velocity 11 m/s, k per m3|-var kind velocity -var A 11.0 -var kunits m3"
+  "a20g_m3|acceleration 20 g from rest (drift and amplitude 3.1 m/s), k per m3|-var kind acceleration -var A 196.1 -var kunits m3"
+  "a32g_m3|acceleration 32 g from rest (drift and amplitude 5 m/s), k per m3|-var kind acceleration -var A 314.16 -var kunits m3"
   "d_m3|displacement 1.12 g/(2 pi f)^2 = 2.8 mm, k per m3|-var kind displacement -var A 0.0027833 -var kunits m3"
   "v5_m3_flaws|velocity 5 m/s, k per m3, Weibull flaws (seed 1)|-var kind velocity -var A 5.0 -var kunits m3 -var flaws 1"
 )

@@ -20,7 +20,7 @@ CASES=(
   "s_base200x30|base 200 x 30 m|-var base_w 200 -var base_d 30"
   "s_rigid|rigid base|-var base rigid"
   "s_corrected|vgrad corrected|-var vgrad corrected"
-  "s_art|artificial stress 0.3 4|-var art '0.3 4'"
+  "s_art|artificial stress (eps 0.3, n 4)|-var art on"
 )
 run_case() {
   IFS='|' read -r name label vars <<< "$1"
