@@ -34,6 +34,7 @@
 #include "domain.h"
 #include "dsph_args.h"
 #include "dsph_compat.h"
+#include "dsph_restart.h"
 #include "error.h"
 #include "group.h"
 #include "memory.h"
@@ -52,7 +53,7 @@ using namespace FixConst;
 namespace {
 const char *const dir_names[3] = {"x", "y", "z"};
 constexpr int NVECTOR = 13;    // W, R(3), u(3), v(3), a(3)
-constexpr double RESTART_TAG = 20260101.0;
+constexpr double RESTART_TAG = 20260102.0;    // record with per-rank partial sums
 
 int direction_of(const char *s)
 {
@@ -701,11 +702,13 @@ int FixDSPHGround::maxsize_restart()
 void FixDSPHGround::write_restart(FILE *fp)
 {
   const double work = compute_scalar();
+  const std::vector<double> parts = DSPHRestart::gather_partials(world, &work_local, 1);
   if (comm->me == 0) {
-    double list[4] = {RESTART_TAG, time_fix, work, (double) mstyle};
-    int size = sizeof(list);
+    std::vector<double> list = {RESTART_TAG, time_fix, work, (double) mstyle};
+    list.insert(list.end(), parts.begin(), parts.end());
+    int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 4, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
   }
 }
 
@@ -715,7 +718,7 @@ void FixDSPHGround::restart(char *buf)
   if (list[0] != RESTART_TAG)
     error->all(FLERR, "Fix dsph/ground {}: restart file was written by an incompatible version", id);
   time_fix = list[1];
-  work_local = (comm->me == 0) ? list[2] : 0.0;
+  DSPHRestart::restore_partials(world, list + 4, 1, &list[2], &work_local);
   if (static_cast<int>(list[3]) != mstyle && comm->me == 0)
     error->warning(FLERR,
                    "Fix dsph/ground {}: the restart file was written with style {}, the input "

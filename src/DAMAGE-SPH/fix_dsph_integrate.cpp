@@ -22,6 +22,7 @@
 #include "dsph_compat.h"
 #include "dsph_damage.h"
 #include "dsph_fracture_energy.h"
+#include "dsph_restart.h"
 #include "error.h"
 #include "domain.h"
 #include "force.h"
@@ -33,6 +34,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -633,28 +635,46 @@ int FixDSPHIntegrate::maxsize_restart()
   return nper_exchange + 1;
 }
 
+// format check of the global record: the per-atom size, plus 1000 since
+// the record holds the simulated time and each rank's partial sums
+static double restart_format(int nper_exchange)
+{
+  return 1000.0 + nper_exchange;
+}
+
 void FixDSPHIntegrate::write_restart(FILE *fp)
 {
   const double ediss = dissipated_energy(), efrac = fracture_energy();
   bigint nlim = 0;
   MPI_Allreduce(&nlimited_damage, &nlim, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  const double part[3] = {(double) nlimited_damage, ediss_local, efrac_local};
+  const std::vector<double> parts = DSPHRestart::gather_partials(world, part, 3);
   if (comm->me == 0) {
-    double list[5] = {(double) eval_valid, (double) nlim, (double) nper_exchange, ediss, efrac};
-    int size = sizeof(list);
+    // read_restart of LAMMPS 29Sep2021 starts the simulated time at 0
+    const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    std::vector<double> list = {(double) eval_valid, (double) nlim,
+                                restart_format(nper_exchange), ediss, efrac, time};
+    list.insert(list.end(), parts.begin(), parts.end());
+    int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 5, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
   }
 }
 
 void FixDSPHIntegrate::restart(char *buf)
 {
   auto *list = (double *) buf;
-  if (static_cast<int>(list[2]) != nper_exchange)
+  if (list[2] != restart_format(nper_exchange))
     error->all(FLERR, "Fix dsph/integrate: restart file was written by an incompatible version");
   eval_valid = static_cast<int>(list[0]);
-  nlimited_damage = (comm->me == 0) ? static_cast<bigint>(list[1]) : 0;
-  ediss_local = (comm->me == 0) ? list[3] : 0.0;
-  efrac_local = (comm->me == 0) ? list[4] : 0.0;
+  const double totals[3] = {list[1], list[3], list[4]};
+  double part[3];
+  DSPHRestart::restore_partials(world, list + 6, 3, totals, part);
+  nlimited_damage = static_cast<bigint>(part[0]);
+  ediss_local = part[1];
+  efrac_local = part[2];
+  update->atime = list[5];
+  update->atimestep = update->ntimestep;
 }
 
 double FixDSPHIntegrate::memory_usage()

@@ -27,6 +27,7 @@
 #include "utils.h"
 #include "variable.h"
 
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -58,7 +59,7 @@ bool is_value_arg(const char *a)
 
 FixDSPHSpectrum::FixDSPHSpectrum(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), window(WIN_HANN), detrend(TREND_MEAN), npeaks(5), append(1),
-    first_step(-1), last_step(-1)
+    first_step(-1), last_step(-1), time_offset(0.0), anchor_step(-1)
 {
   const char *usage = "fix ID group dsph/spectrum N file value1 [value2 ...] [window hann|hamming|rect] "
                       "[detrend none|mean|linear] [npeaks K] [append yes|no]";
@@ -161,6 +162,7 @@ FixDSPHSpectrum::FixDSPHSpectrum(LAMMPS *lmp, int narg, char **arg) :
   extvector = 0;
   global_freq = 1;    // the vector changes only at the end of a run
   results.assign(size_vector, 0.0);
+  restart_global = 1;    // the record, so that append yes continues over a restart
 }
 
 /* ----------------------------------------------------------------------
@@ -243,9 +245,14 @@ void FixDSPHSpectrum::init()
 
 /* ---------------------------------------------------------------------- */
 
-double FixDSPHSpectrum::current_time() const
+double FixDSPHSpectrum::lammps_time() const
 {
   return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+}
+
+double FixDSPHSpectrum::current_time() const
+{
+  return lammps_time() + time_offset;
 }
 
 void FixDSPHSpectrum::clear_record()
@@ -258,6 +265,11 @@ void FixDSPHSpectrum::clear_record()
 void FixDSPHSpectrum::setup(int)
 {
   if (update->whichflag != 1) return;    // minimizations advance no time
+  if (anchor_step >= 0) {
+    if (update->ntimestep == anchor_step && !times.empty())
+      time_offset = times.back() - lammps_time();
+    anchor_step = -1;
+  }
   if (!append) clear_record();
   if (update->ntimestep % nevery == 0) sample();
 }
@@ -469,4 +481,64 @@ double FixDSPHSpectrum::compute_vector(int i)
 double FixDSPHSpectrum::memory_usage()
 {
   return static_cast<double>(times.capacity()) * sizeof(double) * (1 + values.size());
+}
+
+/* ----------------------------------------------------------------------
+   the record and the vector in restart files:
+   {tag, nvalues, npeaks, nsamples, first_step, last_step, vector, times,
+   samples of value 1, value 2, ...}
+------------------------------------------------------------------------- */
+
+namespace {
+const double RESTART_TAG = 20260103.0;
+const int RESTART_HEAD = 6;
+}    // namespace
+
+void FixDSPHSpectrum::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const std::size_t n = times.size();
+  std::vector<double> list = {RESTART_TAG,
+                              static_cast<double>(values.size()),
+                              static_cast<double>(npeaks),
+                              static_cast<double>(n),
+                              static_cast<double>(first_step),
+                              static_cast<double>(last_step)};
+  list.insert(list.end(), results.begin(), results.end());
+  list.insert(list.end(), times.begin(), times.end());
+  for (const auto &s : samples) list.insert(list.end(), s.begin(), s.end());
+  const double bytes = static_cast<double>(list.size()) * sizeof(double);
+  if (bytes > static_cast<double>(INT_MAX))
+    error->one(FLERR, "Fix dsph/spectrum {}: the record ({} samples) is too large for a "
+               "restart file; sample less often", id, n);
+  int size = static_cast<int>(bytes);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list.data(), sizeof(double), list.size(), fp);
+}
+
+void FixDSPHSpectrum::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<const double *>(buf);
+  if (list[0] != RESTART_TAG)
+    error->all(FLERR, "Fix dsph/spectrum {}: restart file was written by an incompatible "
+               "version", id);
+  const std::size_t nv = values.size();
+  if (static_cast<std::size_t>(list[1]) != nv || static_cast<int>(list[2]) != npeaks) {
+    if (comm->me == 0)
+      error->warning(FLERR, "Fix dsph/spectrum {}: the restart file holds a record of {} "
+                     "values with npeaks {}, the command gives {} and {}; the record starts "
+                     "anew", id, static_cast<int>(list[1]), static_cast<int>(list[2]), nv,
+                     npeaks);
+    return;
+  }
+  const auto n = static_cast<std::size_t>(list[3]);
+  first_step = static_cast<bigint>(list[4]);
+  last_step = static_cast<bigint>(list[5]);
+  const double *p = list + RESTART_HEAD;
+  results.assign(p, p + size_vector);
+  p += size_vector;
+  times.assign(p, p + n);
+  p += n;
+  for (std::size_t j = 0; j < nv; ++j, p += n) samples[j].assign(p, p + n);
+  anchor_step = n ? last_step : -1;
 }

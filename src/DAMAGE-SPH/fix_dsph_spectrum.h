@@ -24,6 +24,8 @@ class FixDSPHSpectrum : public Fix {
   void post_run() override;
   double compute_vector(int) override;
   double memory_usage() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
   // fewer samples than this give no spectrum (a warning instead)
   enum { MIN_SAMPLES = 16 };
@@ -44,9 +46,14 @@ class FixDSPHSpectrum : public Fix {
   std::vector<std::vector<double>> samples;   // samples[value][sample]
   bigint first_step, last_step;               // timesteps of the first and last sample
   std::vector<double> results;                // the global vector (peaks, samples, df)
+  // after read_restart: added to LAMMPS' time where it did not restore the
+  // time of the file (29Sep2021 starts at 0), found at the restored step
+  double time_offset;
+  bigint anchor_step;
 
   void resolve_values(bool at_init);
   double current_time() const;
+  double lammps_time() const;
   void sample();
   void clear_record();
   void analyse();
