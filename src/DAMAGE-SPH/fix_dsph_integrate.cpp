@@ -105,7 +105,7 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     } else if (kw == "dt_max_ratio") {
       if (iarg + 2 > narg)
         error->all(FLERR, "Fix dsph/integrate: keyword dt_max_ratio needs a value (0 = no limit)");
-      dt_max_ratio = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      dt_max_ratio = DSPHArgs::number(error, FLERR, "Fix dsph/integrate", "dt_max_ratio", arg[iarg + 1]);
       if (dt_max_ratio != 0.0 && !(dt_max_ratio >= 1.0))
         error->all(FLERR, "Fix dsph/integrate: dt_max_ratio must be >= 1, or 0 for no limit; got {}",
                    arg[iarg + 1]);
