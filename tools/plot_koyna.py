@@ -120,10 +120,11 @@ def fig_energy(tag, outdir, s, which, name, ylabel, peaks_paper):
     return path
 
 
-def fig_damage(tag, outdir, s):
+def fig_damage(tag, outdir, s, paper=True):
     fig, ax = plt.subplots(figsize=(6.5, 3.6), dpi=110)
     ax.plot(s["t"], s["Dfrac_dam"], lw=1.4, label="this run")
-    ax.plot([0.09, 0.37, 0.44], [0.0, 0.08, 0.12], "ko", ms=5, label="paper: first damage, B, C")
+    if paper:
+        ax.plot([0.09, 0.37, 0.44], [0.0, 0.08, 0.12], "ko", ms=5, label="paper: first damage, B, C")
     ax.set_xlabel("simulated time t [s]")
     ax.set_ylabel("damage fraction of the dam")
     ax.legend(frameon=False, fontsize=8)
@@ -165,6 +166,10 @@ def main():
     p.add_argument("tag", nargs="?", default="koyna")
     p.add_argument("--outdir", default=".")
     p.add_argument("--movie", action="store_true")
+    p.add_argument("--nopaper", action="store_true",
+                   help="do not mark the paper's values (runs under other forcing)")
+    p.add_argument("--times", type=float, nargs="+", default=list(FRACTURE_TIMES),
+                   help="instants of the fracture and velocity frames [s] (default: the paper's)")
     p.add_argument("--vmax", type=float, default=300.0,
                    help="top of the von Mises colour scale of the fracture frames [MPa]")
     a = p.parse_args()
@@ -174,16 +179,17 @@ def main():
         fig_frames(a.tag, a.outdir, s, EARLY_TIMES,
                    [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, 70, 1e-6)], "fig2_early_waves"),
         # during fracture the stresses reach the damage threshold (0.29 GPa)
-        fig_frames(a.tag, a.outdir, s, FRACTURE_TIMES,
+        fig_frames(a.tag, a.outdir, s, a.times,
                    [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, a.vmax, 1e-6),
                     (lambda f: f["d_dsph_damage"], "damage D", "inferno", 0, 1, 1.0)],
                    "fig3_fracture"),
-        fig_frames(a.tag, a.outdir, s, FRACTURE_TIMES,
+        fig_frames(a.tag, a.outdir, s, a.times,
                    [(speed, "velocity magnitude [m/s]", "plasma", 0, 10, 1.0)], "fig6_velocity"),
-        fig_damage(a.tag, a.outdir, s),
+        fig_damage(a.tag, a.outdir, s, not a.nopaper),
         fig_energy(a.tag, a.outdir, s, "KE", "fig5_kinetic", "kinetic energy",
-                   (0.5, 10.0, 19.8, 30.1, 40.2)),
-        fig_energy(a.tag, a.outdir, s, "Eel", "fig7_elastic", "elastic energy", (10.0, 20.0)),
+                   () if a.nopaper else (0.5, 10.0, 19.8, 30.1, 40.2)),
+        fig_energy(a.tag, a.outdir, s, "Eel", "fig7_elastic", "elastic energy",
+                   () if a.nopaper else (10.0, 20.0)),
     ]
     if a.movie:
         made.append(movie(a.tag, a.outdir, s, a.vmax))

@@ -8,11 +8,7 @@
 #   bash calibrate.sh              (about 10 min on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")"
-LMP=${LMP:-../../build/lmp}
-JOBS=${JOBS:-2}
-TEND=${TEND:-1.0}
-PY=${PY:-/usr/bin/python3}
-mkdir -p runs
+. ./cases.sh
 # name | label | koyna.in variables
 CASES=(
   "lit_m3|literal: acceleration 1.12 g, k per m3|-var reading literal -var kunits m3"
@@ -32,19 +28,4 @@ CASES=(
   "d_m3|displacement 1.12 g/(2 pi f)^2 = 2.8 mm, k per m3|-var kind displacement -var A 0.0027833 -var kunits m3"
   "v5_m3_flaws|velocity 5 m/s, k per m3, Weibull flaws (seed 1)|-var kind velocity -var A 5.0 -var kunits m3 -var flaws 1"
 )
-run_case() {
-  IFS='|' read -r name label vars <<< "$1"
-  # shellcheck disable=SC2086
-  $LMP -in koyna.in -var tend "$TEND" -var img_every 0 -var tag "runs/$name" $vars \
-       -log "runs/$name.log" > /dev/null
-  echo "calibrate: $name done"
-}
-export -f run_case
-export LMP TEND
-printf '%s\n' "${CASES[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_case "$@"' _ {}
-args=()
-for c in "${CASES[@]}"; do
-  IFS='|' read -r name label vars <<< "$c"
-  args+=("runs/$name=$label")
-done
-$PY ../../tools/koyna_calibration.py "${args[@]}" | tee calibration_table.md
+run_cases calibration_table.md "${CASES[@]}"

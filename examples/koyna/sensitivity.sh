@@ -8,11 +8,7 @@
 #   bash sensitivity.sh            (about 20 min on 2 cores; dx 0.5 is most of it)
 set -euo pipefail
 cd "$(dirname "$0")"
-LMP=${LMP:-../../build/lmp}
-JOBS=${JOBS:-2}
-TEND=${TEND:-1.0}
-PY=${PY:-/usr/bin/python3}
-mkdir -p runs
+. ./cases.sh
 CASES=(
   "s_dx05|dx 0.5 m|-var dx 0.5 -var out_every 0.01"
   "s_default|default (dx 1 m, base 142 x 16 m, elastic, vgrad plain, no artificial stress)|"
@@ -22,22 +18,7 @@ CASES=(
   "s_corrected|vgrad corrected|-var vgrad corrected"
   "s_art|artificial stress (eps 0.3, n 4)|-var art on"
 )
-run_case() {
-  IFS='|' read -r name label vars <<< "$1"
-  eval "set -- $vars"
-  $LMP -in koyna.in -var tend "$TEND" -var img_every 0 -var tag "runs/$name" "$@" \
-       -log "runs/$name.log" > /dev/null
-  echo "sensitivity: $name done"
-}
-export -f run_case
-export LMP TEND
-printf '%s\n' "${CASES[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_case "$@"' _ {}
-args=()
-for c in "${CASES[@]}"; do
-  IFS='|' read -r name label vars <<< "$c"
-  args+=("runs/$name=$label")
-done
-$PY ../../tools/koyna_calibration.py "${args[@]}" | tee sensitivity_table.md
+run_cases sensitivity_table.md "${CASES[@]}"
 # gravity: the transient of switching gravity on without settling
 for s in 0.0 0.4; do
   $LMP -in koyna.in -var motion none -var tsettle $s -var tend 0.5 -var img_every 0 \

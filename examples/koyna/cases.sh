@@ -1,0 +1,31 @@
+# Sourced by calibrate.sh and sensitivity.sh: run_cases TABLE CASE... runs
+# koyna.in once per CASE ("name|label|koyna.in variables") for TEND seconds
+# of shaking, JOBS at a time, into runs/, then scores the runs against the
+# paper (tools/koyna_calibration.py) into TABLE (and the screen).
+LMP=${LMP:-../../build/lmp}
+JOBS=${JOBS:-2}
+TEND=${TEND:-1.0}
+PY=${PY:-/usr/bin/python3}
+
+run_case() {
+  IFS='|' read -r name label vars <<< "$1"
+  eval "set -- $vars"
+  $LMP -in koyna.in -var tend "$TEND" -var img_every 0 -var tag "runs/$name" "$@" \
+       -log "runs/$name.log" > /dev/null
+  echo "koyna: $name done"
+}
+
+run_cases() {
+  local table=$1
+  shift
+  mkdir -p runs
+  export -f run_case
+  export LMP TEND
+  printf '%s\n' "$@" | xargs -P "$JOBS" -I{} bash -c 'run_case "$@"' _ {}
+  local args=() c name label vars
+  for c in "$@"; do
+    IFS='|' read -r name label vars <<< "$c"
+    args+=("runs/$name=$label")
+  done
+  $PY ../../tools/koyna_calibration.py "${args[@]}" | tee "$table"
+}
