@@ -3,8 +3,8 @@ velocity amplitude 5 m/s at 10 Hz in x and y, k per m3) on 2 MPI ranks,
 0.13 s of shaking after 0.1 s of settling under gravity.
 
 Checks against the paper (Das & Cleary) and the energy books:
-- settling leaves the dam at rest in its gravity state: KE < 1e-3 of the
-  gravitational stress energy scale, no damage;
+- settling leaves the scene near rest in its gravity state: KE < 1e4 J
+  (switched on without settling, gravity swings the dam to 8.6e4 J);
 - the first damage appears within 0.02 s of the paper's 0.09 s;
 - it appears at the neck (the downstream slope change, 19.25, 66.5), as
   in the paper: most of the first damaged particles lie within 12 m of it,
@@ -31,7 +31,7 @@ settled = [l for l in out.splitlines() if l.startswith("KOYNA settled")]
 if not settled:
     fail("no settling report", out)
 ke0 = float(settled[0].split("KE ")[1].split()[0])
-check(ke0 < 1e4, "settled under gravity: KE {:.3g} J (< 1e4 J; the dam's gravity elastic energy is ~1e5 J)".format(ke0))
+check(ke0 < 1e4, "settled under gravity: KE {:.3g} J (< 1e4 J)".format(ke0))
 
 s = np.loadtxt(os.path.join(tmp, "k_series.dat"))
 t, dfrac = s[:, 0], s[:, 1]
