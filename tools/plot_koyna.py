@@ -47,16 +47,29 @@ def frames_at(tag, times, series_t):
     return [(t, got[t]) for t in times if t in got]
 
 
+def marker_size(fig, ax, fr):
+    """Area (points^2) of a square marker one particle spacing wide: the
+    spacing from the dam's particle count (its area is 3589 m^2)."""
+    ndam = max(int((fr["type"] == 1).sum()), 1)
+    dx = (3589.0 / ndam) ** 0.5
+    fig.canvas.draw_idle()
+    width_pt = ax.get_position().width * fig.get_figwidth() * 72.0
+    aspect_w = width_pt / 94.0    # points per metre along x (xlim span 94 m)
+    height_pt = ax.get_position().height * fig.get_figheight() * 72.0
+    per_m = min(aspect_w, height_pt / 124.0)
+    return (1.05 * dx * per_m) ** 2
+
+
 def panel_row(fig, axes, frames, value, label, cmap, vmin, vmax, scale=1.0):
     sc = None
     for ax, (t, fr) in zip(axes, frames):
         c = value(fr) * scale
-        sc = ax.scatter(fr["x"], fr["y"], c=c, s=1.6, marker="s", cmap=cmap, vmin=vmin, vmax=vmax,
-                        linewidths=0)
-        ax.set_title("t = {:.2f} s".format(t), fontsize=9)
         ax.set_aspect("equal")
         ax.set_xlim(-12, 82)     # the dam and the base beneath it
         ax.set_ylim(-18, 106)
+        sc = ax.scatter(fr["x"], fr["y"], c=c, s=marker_size(fig, ax, fr), marker="s", cmap=cmap,
+                        vmin=vmin, vmax=vmax, linewidths=0)
+        ax.set_title("t = {:.2f} s".format(t), fontsize=9)
         ax.set_xticks([])
         ax.set_yticks([])
     for ax in axes[len(frames):]:
