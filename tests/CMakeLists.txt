@@ -33,7 +33,17 @@ set(DSPH_TEST_ENV
     "DSPH_SYSTEM_LMP=${DSPH_SYSTEM_LMP}"
     "DSPH_MPIRUN=${MPIRUN}"
     "DSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    "DSPH_CACHE=${DSPH_CACHE}"
+    "DSPH_BUILD_DIR=${CMAKE_BINARY_DIR}"
+    "DSPH_LMP_2025=${DSPH_CACHE}/lammps-4Feb2025/bin/lmp"
+    "DSPH_INTREE_LMP_2025=${DSPH_CACHE}/lammps-4Feb2025-dsph/bin/lmp"
     "PYTHONDONTWRITEBYTECODE=1")
+if(TARGET dsph_python)
+  list(APPEND DSPH_TEST_ENV "DSPH_PYTHON_LIB=$<TARGET_FILE:dsph_python>")
+endif()
+if(TARGET dsphplugin_2025)
+  list(APPEND DSPH_TEST_ENV "DSPH_PLUGIN_SO_2025=$<TARGET_FILE:dsphplugin_2025>")
+endif()
 
 function(dsph_lammps_test name script)
   add_test(NAME lammps.${name}

@@ -86,8 +86,7 @@ void ComputeDSPHEnergy::lookup()
 void ComputeDSPHEnergy::init()
 {
   lookup();
-  for (int i = 0; i < modify->nfix; ++i) {
-    Fix *fix = modify->fix[i];
+  for (Fix *fix : DSPHCompat::fix_list(modify)) {
     if (!is_gravity_style(fix->style)) continue;
     int dim = 0;
     if (!fix->extract("gvec", dim) || dim != 1)
@@ -109,8 +108,7 @@ void ComputeDSPHEnergy::compute_vector()
     int groupbit;
   };
   std::vector<Gravity> grav;
-  for (int i = 0; i < modify->nfix; ++i) {
-    Fix *fix = modify->fix[i];
+  for (Fix *fix : DSPHCompat::fix_list(modify)) {
     if (!is_gravity_style(fix->style)) continue;
     int dim = 0;
     auto *gvec = static_cast<double *>(fix->extract("gvec", dim));
@@ -160,8 +158,7 @@ void ComputeDSPHEnergy::compute_vector()
   MPI_Allreduce(local, all, 5, MPI_DOUBLE, MPI_SUM, world);
 
   double ground = 0.0;
-  for (int i = 0; i < modify->nfix; ++i) {
-    Fix *fix = modify->fix[i];
+  for (Fix *fix : DSPHCompat::fix_list(modify)) {
     if (strcmp(fix->style, "dsph/ground") == 0 && fix->scalar_flag) ground += fix->compute_scalar();
   }
 

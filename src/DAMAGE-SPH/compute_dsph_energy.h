@@ -4,6 +4,12 @@
    artificial viscosity, work of fix dsph/ground, damage fraction, total.
    All entries are totals (intensive for thermo normalisation). */
 
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(dsph/energy,ComputeDSPHEnergy);
+// clang-format on
+#else
+
 #ifndef LMP_COMPUTE_DSPH_ENERGY_H
 #define LMP_COMPUTE_DSPH_ENERGY_H
 
@@ -31,4 +37,5 @@ class ComputeDSPHEnergy : public Compute {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

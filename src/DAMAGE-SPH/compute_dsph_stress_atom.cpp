@@ -59,6 +59,9 @@ void ComputeDSPHStressAtom::init()
 
 void ComputeDSPHStressAtom::compute_peratom()
 {
+  // defined after the last run and read through the library interface
+  // (python/dsph.py): init() has not run yet
+  if (!pair || !integrator) init();
   invoked_peratom = update->ntimestep;
   if (atom->nmax > nmax) {
     memory->destroy(values);

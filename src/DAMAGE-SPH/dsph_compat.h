@@ -7,15 +7,18 @@
 #define LMP_DSPH_COMPAT_H
 
 #include "comm.h"
+#include "compute.h"
 #include "fix.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "output.h"
 #include "pair.h"
 #if DSPH_LAMMPS_VERSION < 20220324
 #include "neigh_request.h"
 #endif
 
 #include <string>
+#include <vector>
 
 #ifndef DSPH_LAMMPS_VERSION
 #error "DSPH_LAMMPS_VERSION must be defined (yyyymmdd of the LAMMPS version)"
@@ -71,7 +74,7 @@ namespace DSPHCompat {
   {
 #if DSPH_LAMMPS_VERSION < 20220623
     for (int i = 0; i < modify->nfix; ++i)
-      if (style == modify->fix[i]->style) return modify->fix[i];
+      if (modify->fix[i] && style == modify->fix[i]->style) return modify->fix[i];
     return nullptr;
 #else
     for (auto *fix : modify->get_fix_by_style("^" + style + "$")) return fix;
@@ -87,6 +90,45 @@ namespace DSPHCompat {
     return (ifix < 0) ? nullptr : modify->fix[ifix];
 #else
     return modify->get_fix_by_id(id);
+#endif
+  }
+
+  // all fixes, in definition order
+  inline std::vector<Fix *> fix_list(Modify *modify)
+  {
+#if DSPH_LAMMPS_VERSION < 20220623
+    std::vector<Fix *> list;
+    for (int i = 0; i < modify->nfix; ++i)
+      if (modify->fix[i]) list.push_back(modify->fix[i]);
+    return list;
+#else
+    std::vector<Fix *> list;
+    for (Fix *fix : modify->get_fix_list())
+      if (fix) list.push_back(fix);
+    return list;
+#endif
+  }
+
+  // compute by ID, or nullptr
+  inline Compute *find_compute_by_id(Modify *modify, const std::string &id)
+  {
+#if DSPH_LAMMPS_VERSION < 20220623
+    int icompute = modify->find_compute(id);
+    return (icompute < 0) ? nullptr : modify->compute[icompute];
+#else
+    return modify->get_compute_by_id(id);
+#endif
+  }
+
+  // after a change of the timestep size: outputs scheduled in simulated
+  // time (dump_modify every/time, 15Sep2022 on) recompute their next step,
+  // as fix dt/reset does; earlier LAMMPS has no such outputs
+  inline void output_reset_dt(Output *output)
+  {
+#if DSPH_LAMMPS_VERSION < 20220915
+    (void) output;
+#else
+    output->reset_dt();
 #endif
   }
 

@@ -1,6 +1,10 @@
 // Plugin entry point: "plugin load dsphplugin.so" in a LAMMPS built with the
 // PLUGIN package registers the same styles the lmp driver has built in.
 
+// In a LAMMPS tree (cmake/DAMAGE-SPH.cmake defines DSPH_IN_TREE) the
+// styles are built in and this file is empty.
+#ifndef DSPH_IN_TREE
+
 #include "dsph_styles.h"
 
 #include "lammpsplugin.h"
@@ -65,3 +69,5 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
     (*reg)(&plugin, lmp);
   }
 }
+
+#endif    // DSPH_IN_TREE

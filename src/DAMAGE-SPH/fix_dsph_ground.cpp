@@ -454,10 +454,11 @@ void FixDSPHGround::init()
   integrator = dynamic_cast<FixDSPHIntegrate *>(DSPHCompat::find_fix_by_style(modify, "dsph/integrate"));
   if (!integrator)
     error->all(FLERR, "Fix dsph/ground {} requires fix dsph/integrate (defined before it)", id);
-  int iself = -1, iint = -1;
-  for (int i = 0; i < modify->nfix; ++i) {
-    if (modify->fix[i] == this) iself = i;
-    if (modify->fix[i] == integrator) iint = i;
+  int iself = -1, iint = -1, i = 0;
+  for (Fix *fix : DSPHCompat::fix_list(modify)) {
+    if (fix == this) iself = i;
+    if (fix == integrator) iint = i;
+    ++i;
   }
   if (iint > iself)
     error->all(FLERR,

@@ -116,10 +116,9 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
                  "density_band, max_damage_step, dt_max_ratio)", kw);
   }
 
-  for (int ifix = 0; ifix < modify->nfix; ++ifix)
-    if (modify->fix[ifix] && strcmp(modify->fix[ifix]->style, "dsph/integrate") == 0)
-      error->all(FLERR, "Fix dsph/integrate: only one instance is allowed (found fix {})",
-                 modify->fix[ifix]->id);
+  if (Fix *other = DSPHCompat::find_fix_by_style(modify, "dsph/integrate"))
+    error->all(FLERR, "Fix dsph/integrate: only one instance is allowed (found fix {})",
+               other->id);
 
   time_integrate = 1;
   restart_global = 1;
@@ -300,7 +299,8 @@ void FixDSPHIntegrate::reset_dt_global(double dt)
   update->dt = dt;
   update->dt_default = 0;
   if (force->pair) force->pair->reset_dt();
-  for (int ifix = 0; ifix < modify->nfix; ++ifix) modify->fix[ifix]->reset_dt();
+  for (Fix *fix : DSPHCompat::fix_list(modify)) fix->reset_dt();
+  DSPHCompat::output_reset_dt(output);
 }
 
 void FixDSPHIntegrate::initial_integrate(int)

@@ -14,6 +14,7 @@
 #include "fix_dsph_spectrum.h"
 
 #include "dsph_args.h"
+#include "dsph_compat.h"
 #include "dsph_spectrum.h"
 
 #include "arg_info.h"
@@ -74,8 +75,8 @@ FixDSPHSpectrum::FixDSPHSpectrum(LAMMPS *lmp, int narg, char **arg) :
   {
     ArgInfo argi(arg[4], ArgInfo::COMPUTE | ArgInfo::FIX | ArgInfo::VARIABLE);
     const std::string name = (argi.get_type() > 0) ? argi.get_name() : "";
-    if ((argi.get_type() == ArgInfo::COMPUTE && modify->find_compute(name) >= 0) ||
-        (argi.get_type() == ArgInfo::FIX && modify->find_fix(name) >= 0) ||
+    if ((argi.get_type() == ArgInfo::COMPUTE && DSPHCompat::find_compute_by_id(modify, name)) ||
+        (argi.get_type() == ArgInfo::FIX && DSPHCompat::find_fix_by_id(modify, name)) ||
         (argi.get_type() == ArgInfo::VARIABLE && input->variable->find(name.c_str()) >= 0))
       error->all(FLERR, "Fix dsph/spectrum: argument 5 must be the output file name, got value "
                  "'{}' (usage: {})", arg[4], usage);
@@ -175,11 +176,10 @@ void FixDSPHSpectrum::resolve_values(bool at_init)
   (void) at_init;
   for (Value &v : values) {
     if (v.which == ArgInfo::COMPUTE) {
-      const int icompute = modify->find_compute(v.id);
-      if (icompute < 0)
+      Compute *c = DSPHCompat::find_compute_by_id(modify, v.id);
+      if (!c)
         error->all(FLERR, "Fix dsph/spectrum: compute ID '{}' of value {} does not exist", v.id,
                    v.label);
-      Compute *c = modify->compute[icompute];
       if (v.argindex == 0 && !c->scalar_flag)
         error->all(FLERR, "Fix dsph/spectrum: compute {} of value {} does not calculate a global "
                    "scalar", v.id, v.label);
@@ -189,15 +189,14 @@ void FixDSPHSpectrum::resolve_values(bool at_init)
       if (v.argindex > 0 && !c->size_vector_variable && v.argindex > c->size_vector)
         error->all(FLERR, "Fix dsph/spectrum: value {} is out of range: compute {} has {} vector "
                    "elements", v.label, v.id, c->size_vector);
-      v.index = icompute;
+      v.compute = c;
     } else if (v.which == ArgInfo::FIX) {
       if (v.id == id)
         error->all(FLERR, "Fix dsph/spectrum: value {} refers to the fix itself", v.label);
-      const int ifix = modify->find_fix(v.id);
-      if (ifix < 0)
+      Fix *f = DSPHCompat::find_fix_by_id(modify, v.id);
+      if (!f)
         error->all(FLERR, "Fix dsph/spectrum: fix ID '{}' of value {} does not exist", v.id,
                    v.label);
-      Fix *f = modify->fix[ifix];
       if (v.argindex == 0 && !f->scalar_flag)
         error->all(FLERR, "Fix dsph/spectrum: fix {} of value {} does not calculate a global "
                    "scalar", v.id, v.label);
@@ -214,7 +213,7 @@ void FixDSPHSpectrum::resolve_values(bool at_init)
         error->all(FLERR, "Fix dsph/spectrum: fix {} of value {} is computed every {} steps, "
                    "which does not divide the sampling interval {}", v.id, v.label,
                    f->global_freq, nevery);
-      v.index = ifix;
+      v.fix = f;
     } else {
       const int ivar = input->variable->find(v.id.c_str());
       if (ivar < 0)
@@ -302,7 +301,7 @@ void FixDSPHSpectrum::sample()
     const Value &v = values[j];
     double value = 0.0;
     if (v.which == ArgInfo::COMPUTE) {
-      Compute *c = modify->compute[v.index];
+      Compute *c = v.compute;
       if (v.argindex == 0) {
         if (!(c->invoked_flag & Compute::INVOKED_SCALAR)) {
           c->compute_scalar();
@@ -317,7 +316,7 @@ void FixDSPHSpectrum::sample()
         value = (v.argindex <= c->size_vector) ? c->vector[v.argindex - 1] : 0.0;
       }
     } else if (v.which == ArgInfo::FIX) {
-      Fix *f = modify->fix[v.index];
+      Fix *f = v.fix;
       value = (v.argindex == 0) ? f->compute_scalar() : f->compute_vector(v.argindex - 1);
     } else {
       if (v.argindex == 0)

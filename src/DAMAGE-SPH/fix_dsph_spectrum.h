@@ -4,6 +4,12 @@
    run writes their one-sided power spectral densities (FFTW periodogram,
    dsph_spectrum.h) to a file and lists the strongest peaks in the log. */
 
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(dsph/spectrum,FixDSPHSpectrum);
+// clang-format on
+#else
+
 #ifndef LMP_FIX_DSPH_SPECTRUM_H
 #define LMP_FIX_DSPH_SPECTRUM_H
 
@@ -13,6 +19,7 @@
 #include <vector>
 
 namespace LAMMPS_NS {
+class Compute;
 
 class FixDSPHSpectrum : public Fix {
  public:
@@ -36,7 +43,9 @@ class FixDSPHSpectrum : public Fix {
     int argindex;        // 0: scalar, I > 0: element I of a vector
     std::string id;      // compute/fix ID or variable name
     std::string label;   // the argument as given (after wildcard expansion)
-    int index;           // position in modify->compute/fix or the variable list
+    int index;           // position in the variable list
+    Compute *compute = nullptr;    // the compute or fix (found in init())
+    Fix *fix = nullptr;
   };
   std::vector<Value> values;
   std::string filename;
@@ -61,4 +70,5 @@ class FixDSPHSpectrum : public Fix {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

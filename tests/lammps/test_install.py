@@ -1,0 +1,51 @@
+"""cmake --install into a prefix: 'lmp' found by name on the PATH runs a
+DAMAGE-SPH example (examples/wave), and Debian's python3 imports the
+installed dsph module and registers the styles."""
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+from lmprun import run, check, fail, verify_lines, SOURCE_DIR
+
+build = os.environ.get("DSPH_BUILD_DIR", "")
+if not os.path.exists(os.path.join(build, "CMakeCache.txt")):
+    fail("no build folder at '{}'".format(build))
+prefix = tempfile.mkdtemp(prefix="dsph_prefix_")
+p = subprocess.run(["cmake", "--install", build, "--prefix", prefix], stdout=subprocess.PIPE,
+                   stderr=subprocess.STDOUT, universal_newlines=True)
+check(p.returncode == 0, "cmake --install {} --prefix {}".format(build, prefix), p.stdout)
+for f in ("bin/lmp", "lib/dsph/dsphplugin.so", "lib/python3/dist-packages/dsph.py",
+          "lib/python3/dist-packages/libdsph_python.so"):
+    check(os.path.exists(os.path.join(prefix, f)), "installed {}".format(f))
+
+env = dict(os.environ, PATH=os.path.join(prefix, "bin") + os.pathsep + os.environ.get("PATH", ""))
+found = shutil.which("lmp", path=env["PATH"])
+check(found == os.path.join(prefix, "bin", "lmp"), "'lmp' on the PATH is the installed one ({})".format(found))
+
+# the example by the name lmp, in a copy of examples/wave
+top = tempfile.mkdtemp(prefix="dsph_lmp_")
+shutil.copytree(os.path.join(SOURCE_DIR, "examples", "wave"), os.path.join(top, "examples", "wave"),
+                ignore=shutil.ignore_patterns("log.*"))
+os.symlink(os.path.join(SOURCE_DIR, "potentials"), os.path.join(top, "potentials"))
+cwd = os.path.join(top, "examples", "wave")
+p = subprocess.run(["lmp", "-in", "in.wave", "-log", "none"], cwd=cwd, env=env, stdout=subprocess.PIPE,
+                   stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
+check(p.returncode == 0, "lmp -in in.wave (by name) ran", p.stdout)
+v = verify_lines(p.stdout)
+ref = verify_lines(run(os.path.join(cwd, "in.wave"), cwd=cwd))
+check(v and v == ref, "same {} VERIFY lines as build/lmp".format(len(v)), p.stdout)
+
+# the installed Python module, found on PYTHONPATH = PREFIX/lib/python3/dist-packages
+code = ("import dsph, lammps; l = lammps.lammps(cmdargs=['-log','none','-screen','none']); "
+        "print('registered', dsph.register(l), dsph.library_path())")
+pyenv = dict(os.environ, PYTHONPATH=os.path.join(prefix, "lib", "python3", "dist-packages"))
+pyenv.pop("DSPH_PYTHON_LIB", None)
+p = subprocess.run([sys.executable, "-c", code], env=pyenv, stdout=subprocess.PIPE,
+                   stderr=subprocess.STDOUT, universal_newlines=True, cwd=top)
+check(p.returncode == 0 and "registered 6 " + os.path.join(prefix, "lib") in p.stdout,
+      "installed dsph module registers 6 styles from the installed library", p.stdout)
+shutil.rmtree(top, ignore_errors=True)
+shutil.rmtree(prefix, ignore_errors=True)

@@ -1,0 +1,65 @@
+"""Debian's python3-lammps with the package's styles (python/dsph.py,
+build/libdsph_python.so): examples/python/damage_stress.py runs the notched
+bar (examples/notch) from Python; its numpy arrays of damage and stress agree
+with the dump the same input writes, and that dump is the one build/lmp
+writes."""
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+from lmprun import run, check, fail, SOURCE_DIR
+
+lib = os.environ.get("DSPH_PYTHON_LIB", "")
+if not os.path.exists(lib):
+    fail("no libdsph_python.so at '{}'".format(lib))
+try:
+    import lammps  # noqa: F401
+except ImportError:
+    fail("python3-lammps is not installed (tools/setup-deps.sh installs it)")
+
+top = tempfile.mkdtemp(prefix="dsph_py_")
+shutil.copytree(os.path.join(SOURCE_DIR, "examples", "notch"), os.path.join(top, "examples", "notch"),
+                ignore=shutil.ignore_patterns("log.*", "*.dump"))
+os.symlink(os.path.join(SOURCE_DIR, "potentials"), os.path.join(top, "potentials"))
+cwd = os.path.join(top, "examples", "notch")
+
+script = os.path.join(SOURCE_DIR, "examples", "python", "damage_stress.py")
+p = subprocess.run([sys.executable, script, "in.notch"], cwd=cwd, stdout=subprocess.PIPE,
+                   stderr=subprocess.STDOUT, universal_newlines=True, timeout=600,
+                   env=dict(os.environ, DSPH_PYTHON_LIB=lib))
+out = p.stdout
+check(p.returncode == 0, "damage_stress.py ran in.notch from Python", out)
+line = [l for l in out.splitlines() if l.startswith("PYTHON ")]
+check(len(line) == 1, "one PYTHON summary line: {}".format(line), out)
+kv = dict(t.split("=") for t in line[0].split()[1:])
+check(kv["step"] == "10030" and kv["particles"] == "788", "10030 steps, 788 particles", out)
+check(float(kv["max_damage"]) == 1.0 and int(kv["damaged"]) > 50,
+      "the bar cracked: max damage 1, {} damaged particles".format(kv["damaged"]), out)
+
+# the numpy arrays against the dump written by the same run (write_dump, %g)
+npz = np.load(os.path.join(cwd, "damage_stress.npz"))
+dump = np.loadtxt(os.path.join(cwd, "notch_final.dump"), skiprows=9)
+order = np.argsort(npz["id"])
+ids, D, S, s = npz["id"][order], npz["damage"][order], npz["deviatoric"][order], npz["stress"][order]
+check(np.array_equal(ids, dump[:, 0].astype(int)), "same particle ids as the dump")
+check(np.allclose(D, dump[:, 4], rtol=1e-5, atol=1e-6), "damage array = d_dsph_damage of the dump "
+      "(max difference {:.1e})".format(np.abs(D - dump[:, 4]).max()))
+check(S.shape == (788, 6) and s.shape == (788, 10), "deviatoric stress (788, 6), stress measures (788, 10)")
+check(np.array_equal(s[:, 9], D), "column 10 of compute dsph/stress/atom is the damage array")
+intact = D == 0
+check(np.allclose(s[intact, 3:9] + s[intact, 0:1] * np.array([1, 1, 1, 0, 0, 0]), S[intact],
+                  rtol=1e-9, atol=1e-6 * np.abs(S).max()),
+      "intact particles: stress measures = -p I + S of the state arrays")
+
+# the same input through build/lmp: the same dump, line for line
+ref = os.path.join(top, "ref")
+shutil.copytree(cwd, ref, ignore=shutil.ignore_patterns("*.dump", "*.npz"))
+run(os.path.join(ref, "in.notch"), cwd=ref)
+with open(os.path.join(cwd, "notch_final.dump")) as a, open(os.path.join(ref, "notch_final.dump")) as b:
+    check(a.read() == b.read(), "Python and build/lmp write the same notch_final.dump")
+shutil.rmtree(top, ignore_errors=True)
