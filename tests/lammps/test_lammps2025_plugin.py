@@ -33,32 +33,36 @@ listed = dict((n, k) for k, n in re.findall(r"^\s*\d+:\s+(\w+) style plugin (\S+
 for name in table:
     check(name in listed, "LAMMPS_PLUGIN_PATH: auto-loaded {}".format(name), out)
 
-# auto_dt changes the timestep as fix dt/reset does, outputs included: a dump
-# every 2 us of simulated time (dump_modify every/time) lands on the first
-# step at or after each multiple, although the run starts at dt = 1 ns
+# auto_dt changes the timestep as fix dt/reset does, outputs included: a
+# dump every 2 ms of simulated time (dump_modify every/time) lands on the
+# first step at or after each multiple. The elastic block in rubber
+# (c_L = 36 m/s, |v| up to 2.5 m/s): dt varies by 3 % over the run, enough
+# to shift two of the 15 dumps by a step when the outputs are not told
+# (measured with the output_reset_dt call removed: steps 40 and 219 for 41
+# and 220)
 here = os.path.dirname(os.path.abspath(__file__))
 with open(os.path.join(here, "in.elastic_block")) as f:
     block = f.read()
-block = block.replace("fix             int all dsph/integrate\n",
-                      "fix             int all dsph/integrate auto_dt yes\n")
-block = block.replace("timestep        3.0e-7\n", "timestep        1.0e-9\n"
-                      "dump            d all custom 1 dump.t.* id\n"
-                      "dump_modify     d every/time 2.0e-6 first yes\n")
-block = block.replace("thermo_style    custom step ke pe press", "thermo_style    custom step time dt")
-check("auto_dt yes" in block and "every/time" in block, "auto_dt input made from in.elastic_block")
+for a, b in (("fix             int all dsph/integrate\n", "fix             int all dsph/integrate auto_dt yes\n"),
+             ("timestep        3.0e-7\n", "timestep        1.0e-9\ndump            d all custom 1 dump.t.* id\n"
+              "dump_modify     d every/time 2.0e-3 first yes\n"),
+             ("thermo_style    custom step ke pe press", "thermo_style    custom step time dt"),
+             ("mass 1 0.78", "mass 1 0.1"), ("steel_like", "rubber")):
+    check(a in block, "in.elastic_block has '{}'".format(a.strip()))
+    block = block.replace(a, b)
 import tempfile
 tmp = tempfile.mkdtemp(prefix="dsph_dt_")
 out = run(block, lmp=host, cwd=tmp, variables={"potdir": os.path.join(SOURCE_DIR, "potentials"),
-                                               "steps": 60, "thermoevery": 1})
+                                               "steps": 300, "thermoevery": 1})
 rows = thermo(out)[-1]
 time_of = {int(r["Step"]): r["Time"] for r in rows}
-dt = rows[-1]["Dt"]
-check(dt > 1e-8, "auto_dt set the stable step {:.3g} s".format(dt), out)
+dts = [r["Dt"] for r in rows[1:]]
+check(max(dts) / min(dts) > 1.02, "auto_dt varied dt from {:.4g} to {:.4g} s".format(min(dts), max(dts)), out)
 dumped = sorted(int(f.split(".")[-1]) for f in os.listdir(tmp) if f.startswith("dump.t."))
 expected = [0] + [s for s in sorted(time_of) if s > 0 and
-                  int(time_of[s] / 2.0e-6 + 1e-9) > int(time_of[s - 1] / 2.0e-6 + 1e-9)]
-check(len(dumped) >= 3 and dumped == expected,
-      "dumps every 2 us after the dt changes: steps {} (expected {})".format(dumped, expected), out)
+                  int(time_of[s] / 2.0e-3 + 1e-9) > int(time_of[s - 1] / 2.0e-3 + 1e-9)]
+check(len(dumped) >= 10 and dumped == expected,
+      "dumps every 2 ms while dt changes: steps {} (expected {})".format(dumped, expected), out)
 
 # the examples through the auto-loaded plugin
 compare_examples(host)
