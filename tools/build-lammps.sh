@@ -42,8 +42,11 @@ build_one() {
 }
 
 build_one "$CACHE/lammps-src" "$CACHE/lammps-plugin" "" -DLAMMPS_EXCEPTIONS=OFF
-# 4Feb2025 always has exceptions and wants C++17
-build_one "$CACHE/lammps-src-4Feb2025" "$CACHE/lammps-4Feb2025" " C++17" -DCMAKE_CXX_STANDARD=17
+# 4Feb2025 always has exceptions and wants C++17. Both 4Feb2025 builds are
+# for the tests only: -O1 compiles in less than half the time of -O3
+O1="-O1 -DNDEBUG"
+build_one "$CACHE/lammps-src-4Feb2025" "$CACHE/lammps-4Feb2025" " C++17 -O1" -DCMAKE_CXX_STANDARD=17 \
+  -DCMAKE_CXX_FLAGS_RELEASE="$O1"
 
 # in-tree: a copy of the 4Feb2025 tree (without doc, examples, bench) with
 # the package put in it; rebuilt (incrementally) when the package changes
@@ -53,7 +56,8 @@ TREE="$CACHE/lammps-4Feb2025-dsph-src"
 DEST="$CACHE/lammps-4Feb2025-dsph"
 B="$DEST-build"
 pkg_hash=$(cat "$here"/src/DAMAGE-SPH/* "$here/cmake/DAMAGE-SPH.cmake" "$here/tools/install-in-lammps.sh" | sha256sum | cut -c1-16)
-stamp="$(cat "$SRC25/.version") DAMAGE-SPH in-tree Release $pkg_hash"
+flags="static C++17 $O1"
+stamp="$(cat "$SRC25/.version") DAMAGE-SPH in-tree $flags $pkg_hash"
 if [ -x "$DEST/bin/lmp" ] && [ -f "$DEST/.stamp" ] && [ "$(cat "$DEST/.stamp")" = "$stamp" ]; then
   say "cached: $DEST/bin/lmp ($stamp)"
   exit 0
@@ -67,13 +71,18 @@ if [ ! -f "$TREE/.version" ] || [ "$(cat "$TREE/.version")" != "$(cat "$SRC25/.v
   done
 fi
 bash "$here/tools/install-in-lammps.sh" "$TREE" >/dev/null
+# the kept build folder is reused only when configured with these options
+if [ ! -f "$B/.flags" ] || [ "$(cat "$B/.flags")" != "$flags" ]; then
+  rm -rf "$B"
+fi
 say "building LAMMPS with DAMAGE-SPH in-tree ($stamp) into $DEST"
 if [ ! -f "$B/CMakeCache.txt" ]; then
   cmake -S "$TREE/cmake" -B "$B" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$DEST" \
-    -DBUILD_SHARED_LIBS=OFF -DBUILD_MPI=ON -DBUILD_OMP=OFF -DCMAKE_CXX_STANDARD=17 \
+    -DBUILD_SHARED_LIBS=OFF -DBUILD_MPI=ON -DBUILD_OMP=OFF -DCMAKE_CXX_STANDARD=17 -DCMAKE_CXX_FLAGS_RELEASE="$O1" \
     -DLAMMPS_SIZES=smallbig -DPKG_DAMAGE-SPH=ON \
     -DWITH_JPEG=ON -DWITH_PNG=ON -DWITH_GZIP=ON -DWITH_FFMPEG=OFF >"$B.cmake.log" 2>&1 \
     || { tail -30 "$B.cmake.log"; rm -rf "$B"; exit 1; }
+  echo "$flags" > "$B/.flags"
 fi
 cmake --build "$B" -j "$(nproc)" >"$B.build.log" 2>&1 || { tail -30 "$B.build.log"; exit 1; }
 # static build: the executable is all there is to install (LAMMPS'
