@@ -271,6 +271,11 @@ void FixDSPHIntegrate::setup(int)
   power_prev = pair->viscous_power(atom->v);
   dt_stable = stable_timestep();
   box_setup = box_extent();
+  // longitudinal sound speed per atom type (0 for types of other pair styles)
+  cL_type.assign(atom->ntypes + 1, 0.0);
+  vlim2_type.assign(atom->ntypes + 1, 0.0);
+  for (int t = 1; t <= atom->ntypes; ++t)
+    if (pair->handles_type(t)) cL_type[t] = pair->material_of_type(t).longitudinal_speed();
   if (auto_dt) {
     reset_dt_global(dt_stable);
   } else if (dt_max_ratio > 0.0 && update->dt > dt_max_ratio * dt_stable) {
@@ -336,19 +341,25 @@ void FixDSPHIntegrate::check_runaway()
   double **x = atom->x, **v = atom->v;
   int *type = atom->type, *mask = atom->mask;
   const double dt = update->dt, skin = neighbor->skin;
+  // one bound per type, min(c_L, skin/dt), compared squared: no sqrt per particle
+  const double step_v = skin / dt;
+  for (std::size_t t = 1; t < cL_type.size(); ++t) {
+    const double lim = std::min(cL_type[t], step_v);
+    vlim2_type[t] = lim * lim;
+  }
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    const double vmag = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    const double cL = pair->material_of_type(type[i]).longitudinal_speed();
-    if (!(vmag <= cL) || !(vmag * dt <= skin))
-      error->one(FLERR,
-                 "Fix dsph/integrate: runaway particle at step {}: particle {} at "
-                 "({:.6g} {:.6g} {:.6g}) has |v| = {:.6g} m/s (sound speed c_L {:.6g}) and moved "
-                 "{:.6g} m in one step (neighbor skin {:.6g}: neighbours are missed); the timestep "
-                 "{:.6g} is too large (stable limit {:.6g}), the skin too small (neighbor command) "
-                 "or the input drives it",
-                 update->ntimestep, atom->tag[i], x[i][0], x[i][1], x[i][2], vmag, cL, vmag * dt,
-                 skin, dt, dt_stable);
+    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    if (v2 <= vlim2_type[type[i]]) continue;
+    const double vmag = std::sqrt(v2);
+    error->one(FLERR,
+               "Fix dsph/integrate: runaway particle at step {}: particle {} at "
+               "({:.6g} {:.6g} {:.6g}) has |v| = {:.6g} m/s (sound speed c_L {:.6g}) and moved "
+               "{:.6g} m in one step (neighbor skin {:.6g}: neighbours are missed); the timestep "
+               "{:.6g} is too large (stable limit {:.6g}), the skin too small (neighbor command) "
+               "or the input drives it",
+               update->ntimestep, atom->tag[i], x[i][0], x[i][1], x[i][2], vmag, cL_type[type[i]],
+               vmag * dt, skin, dt, dt_stable);
   }
 }
 

@@ -17,6 +17,8 @@ FixStyle(dsph/integrate,FixDSPHIntegrate);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixDSPHIntegrate : public Fix {
@@ -92,6 +94,7 @@ class FixDSPHIntegrate : public Fix {
   double stable_timestep();
   void check_sanity(const char *where);
   void check_runaway();
+  std::vector<double> cL_type, vlim2_type;    // per atom type, set at setup
   double box_extent() const;
   void reset_dt_global(double dt);
 };
