@@ -16,7 +16,7 @@
 
 #include "compute_dsph_energy.h"
 
-#include "fix_dsph_integrate.h"
+#include "dsph_state.h"
 #include "pair_dsph_solid.h"
 
 #include "atom.h"
@@ -35,7 +35,6 @@
 #include <vector>
 
 using namespace LAMMPS_NS;
-using FI = FixDSPHIntegrate;
 
 namespace {
 // fix gravity and its accelerated variants (gravity/omp, gravity/kk, ...)
@@ -79,8 +78,10 @@ void ComputeDSPHEnergy::lookup()
   pair = dynamic_cast<PairDSPHSolid *>(force->pair_match("dsph/solid", 0));
   if (!pair) error->all(FLERR, "Compute dsph/energy requires pair_style dsph/solid");
   integrator =
-      dynamic_cast<FixDSPHIntegrate *>(DSPHCompat::find_fix_by_style(modify, "dsph/integrate"));
+      DSPHCompat::find_fix_by_style(modify, "dsph/integrate");
   if (!integrator) error->all(FLERR, "Compute dsph/energy requires fix dsph/integrate");
+  if (!state.bind(atom))
+    error->all(FLERR, "Compute dsph/energy: the per-particle state of dsph/solid is missing");
 }
 
 void ComputeDSPHEnergy::init()
@@ -125,10 +126,10 @@ void ComputeDSPHEnergy::compute_vector()
   double *rmass = atom->rmass, *mass = atom->mass;
   int *type = atom->type, *mask = atom->mask;
   imageint *image = atom->image;
-  const double *rho = integrator->scalar(FI::RHO);
-  const double *D = integrator->scalar(FI::DAMAGE);
-  const double *vol0 = integrator->scalar(FI::VOL0);
-  double **S = integrator->tensor(FI::STRESS);
+  const double *rho = state.scalar(DSPHState::RHO);
+  const double *D = state.scalar(DSPHState::DAMAGE);
+  const double *vol0 = state.scalar(DSPHState::VOL0);
+  double **S = state.tensor(DSPHState::STRESS);
 
   // local sums: KE, Eel, PE, sum V0 D, sum V0
   double local[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
@@ -165,9 +166,9 @@ void ComputeDSPHEnergy::compute_vector()
   vector[KINETIC] = all[0] * force->mvv2e;
   vector[ELASTIC] = all[1];
   vector[GRAVITY] = all[2];
-  vector[DISSIPATED] = integrator->dissipated_energy();
+  vector[DISSIPATED] = integrator->compute_vector(3);
   vector[GROUND_WORK] = ground;
   vector[DAMAGE_FRACTION] = (all[4] > 0.0) ? all[3] / all[4] : 0.0;
   vector[TOTAL] = vector[KINETIC] + vector[ELASTIC] + vector[GRAVITY];
-  vector[FRACTURE] = integrator->fracture_energy();
+  vector[FRACTURE] = integrator->compute_vector(4);
 }

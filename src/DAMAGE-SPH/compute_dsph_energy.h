@@ -15,6 +15,8 @@ ComputeStyle(dsph/energy,ComputeDSPHEnergy);
 
 #include "compute.h"
 
+#include "dsph_state.h"
+
 namespace LAMMPS_NS {
 
 class ComputeDSPHEnergy : public Compute {
@@ -30,7 +32,8 @@ class ComputeDSPHEnergy : public Compute {
  private:
   double origin[3];    // reference point of the gravitational potential energy
   class PairDSPHSolid *pair;
-  class FixDSPHIntegrate *integrator;
+  class Fix *integrator;    // found by style: its sums by compute_vector()
+  DSPHState::View state;
 
   void lookup();
 };

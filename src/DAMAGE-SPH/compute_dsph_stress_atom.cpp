@@ -3,7 +3,7 @@
 
 #include "compute_dsph_stress_atom.h"
 
-#include "fix_dsph_integrate.h"
+#include "dsph_state.h"
 #include "pair_dsph_solid.h"
 
 #include "atom.h"
@@ -18,7 +18,6 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
-using FI = FixDSPHIntegrate;
 
 ComputeDSPHStressAtom::ComputeDSPHStressAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), damaged(1), values(nullptr), pair(nullptr),
@@ -53,8 +52,10 @@ void ComputeDSPHStressAtom::init()
 {
   pair = dynamic_cast<PairDSPHSolid *>(force->pair_match("dsph/solid", 0));
   if (!pair) error->all(FLERR, "Compute dsph/stress/atom requires pair_style dsph/solid");
-  integrator = dynamic_cast<FixDSPHIntegrate *>(DSPHCompat::find_fix_by_style(modify, "dsph/integrate"));
+  integrator = DSPHCompat::find_fix_by_style(modify, "dsph/integrate");
   if (!integrator) error->all(FLERR, "Compute dsph/stress/atom requires fix dsph/integrate");
+  if (!state.bind(atom))
+    error->all(FLERR, "Compute dsph/stress/atom: the per-particle state of dsph/solid is missing");
 }
 
 void ComputeDSPHStressAtom::compute_peratom()
@@ -69,8 +70,8 @@ void ComputeDSPHStressAtom::compute_peratom()
     memory->create(values, nmax, NCOLS, "dsph/stress/atom:values");
     array_atom = values;
   }
-  double *rho = integrator->scalar(FI::RHO), *D = integrator->scalar(FI::DAMAGE);
-  double **S = integrator->tensor(FI::STRESS);
+  double *rho = state.scalar(DSPHState::RHO), *D = state.scalar(DSPHState::DAMAGE);
+  double **S = state.tensor(DSPHState::STRESS);
   int *mask = atom->mask, *type = atom->type;
   for (int i = 0; i < atom->nlocal; ++i) {
     for (int k = 0; k < NCOLS; ++k) values[i][k] = 0.0;

@@ -13,6 +13,8 @@ ComputeStyle(dsph/stress/atom,ComputeDSPHStressAtom);
 
 #include "compute.h"
 
+#include "dsph_state.h"
+
 namespace LAMMPS_NS {
 
 class ComputeDSPHStressAtom : public Compute {
@@ -30,7 +32,8 @@ class ComputeDSPHStressAtom : public Compute {
   int damaged;
   double **values;
   class PairDSPHSolid *pair;
-  class FixDSPHIntegrate *integrator;
+  class Fix *integrator;    // found by style: its sums by compute_vector()
+  DSPHState::View state;
 };
 
 }    // namespace LAMMPS_NS

@@ -7,6 +7,7 @@
 #include "fix_dsph_ground.h"
 #include "fix_dsph_integrate.h"
 #include "fix_dsph_spectrum.h"
+#include "fix_dsph_state.h"
 #include "pair_dsph_solid.h"
 
 #include "force.h"
@@ -36,12 +37,14 @@ namespace DSPHStyles {
       {"dsph/solid", "elastic-solid SPH with Grady-Kipp damage", &make_pair<PairDSPHSolid>},
   };
   const FixStyleEntry fix_styles[nfix_styles] = {
-      {"dsph/integrate", "time integration and per-particle state of dsph/solid",
+      {"dsph/integrate", "time integration of the per-particle state of dsph/solid",
        &make_fix<FixDSPHIntegrate>},
       {"dsph/ground", "prescribed ground motion (sine, accelerogram) of a group",
        &make_fix<FixDSPHGround>},
       {"dsph/spectrum", "power spectral density of global quantities (FFTW)",
        &make_fix<FixDSPHSpectrum>},
+      {"DSPH/STATE", "internal: per-particle state of dsph/solid (made by dsph/integrate)",
+       &make_fix<FixDSPHState>},
   };
   const ComputeStyleEntry compute_styles[ncompute_styles] = {
       {"dsph/energy", "kinetic, elastic, gravitational, dissipated energy, damage fraction",

@@ -27,7 +27,7 @@
 
 #include "fix_dsph_ground.h"
 
-#include "fix_dsph_integrate.h"
+#include "dsph_state.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -451,9 +451,11 @@ void FixDSPHGround::ground_state(double t, double *a, double *v, double *u) cons
 
 void FixDSPHGround::init()
 {
-  integrator = dynamic_cast<FixDSPHIntegrate *>(DSPHCompat::find_fix_by_style(modify, "dsph/integrate"));
+  integrator = DSPHCompat::find_fix_by_style(modify, "dsph/integrate");
   if (!integrator)
     error->all(FLERR, "Fix dsph/ground {} requires fix dsph/integrate (defined before it)", id);
+  if (!state.bind(atom))
+    error->all(FLERR, "Fix dsph/ground {}: the per-particle state of dsph/solid is missing", id);
   int iself = -1, iint = -1, i = 0;
   for (Fix *fix : DSPHCompat::fix_list(modify)) {
     if (fix == this) iself = i;
@@ -503,7 +505,7 @@ void FixDSPHGround::setup_pre_force(int)
   if (time_fix != 0.0) return;
   double a[3], v[3], u[3];
   ground_state(time_fix, a, v, u);
-  double **ve = integrator->tensor(FixDSPHIntegrate::V_EVAL);
+  double **ve = state.tensor(DSPHState::V_EVAL);
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; ++i)
     if (mask[i] & groupbit)
@@ -559,7 +561,7 @@ void FixDSPHGround::initial_integrate(int)
   set_state(true);
   // the velocity dsph/solid evaluates the rates with: the half-step velocity
   // of dsph/integrate's scheme, consistent with the prescribed displacement
-  double **ve = integrator->tensor(FixDSPHIntegrate::V_EVAL);
+  double **ve = state.tensor(DSPHState::V_EVAL);
   for (int i = 0; i < atom->nlocal; ++i)
     if (mask[i] & groupbit)
       for (int k = 0; k < 3; ++k) ve[i][k] = step_vhalf[k];

@@ -20,6 +20,8 @@ FixStyle(dsph/ground,FixDSPHGround);
 
 #include "fix.h"
 
+#include "dsph_state.h"
+
 #include "dsph_accelerogram.h"
 
 #include <string>
@@ -87,7 +89,8 @@ class FixDSPHGround : public Fix {
   double work_old;     // this rank's sum f_g . du_g with the forces at the start of the step
   double step_du[3], step_vhalf[3];    // ground displacement and half-step velocity of the step
   double time_old;     // time_fix at the start of the step
-  class FixDSPHIntegrate *integrator;
+  class Fix *integrator;    // found by style: its sums by compute_vector()
+  DSPHState::View state;
 
   void parse_sine(int narg, char **arg, int &iarg);
   void read_record();

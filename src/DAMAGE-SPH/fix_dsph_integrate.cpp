@@ -3,16 +3,21 @@
 // Scheme (second order; a leapfrog in which density and stress are
 // "position-like" and advanced with the half-step velocity):
 //   initial : v_half = v + dt/2 a ; x += dt v_half ; v_eval = v_half
-//   pair    : pass 1 at (x - dt/2 v_eval, v_eval): drho/dt, velocity gradient -> dS/dt
+//   pre_force: dsph/solid's rate pass at (x - dt/2 v_eval, v_eval):
+//             drho/dt, velocity gradient -> dS/dt
 //             advance_state(): rho, S += dt * rate
 //             advance_damage(): D^(1/3) += dt/2 (r(old state) + r(new state))
-//             pass 2: forces from the new stress (viscosity with v_eval)
+//   pair    : forces from the new stress (viscosity with v_eval)
 //   final   : v = v_half + dt/2 a
 // For linear elasticity this is the staggered (Yee-type) scheme: no secular
 // energy drift. v_eval is kept per particle, so the first force of a second
 // run or after read_restart equals the one of an uninterrupted run.
+// The state itself (per-particle arrays, running sums) is held by fix
+// DSPH/STATE, which outlives this fix: unfix + fix continues it.
 
 #include "fix_dsph_integrate.h"
+
+#include "fix_dsph_state.h"
 
 #include "pair_dsph_solid.h"
 
@@ -22,7 +27,7 @@
 #include "dsph_compat.h"
 #include "dsph_damage.h"
 #include "dsph_fracture_energy.h"
-#include "dsph_restart.h"
+#include "dsph_state.h"
 #include "error.h"
 #include "domain.h"
 #include "force.h"
@@ -39,27 +44,14 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-namespace {
-const char *const scalar_names[FixDSPHIntegrate::NSCALAR] = {
-    "dsph_rho", "dsph_damage", "dsph_vol0", "dsph_drho", "dsph_ddamage", "dsph_eps_eff",
-    "dsph_eps_min"};
-// which scalars move with an atom between ranks and into restart files:
-// drho and eps_eff are recomputed by every force evaluation; ddamage is the
-// start rate of the next trapezoidal damage step and must travel along
-const bool scalar_carried[FixDSPHIntegrate::NSCALAR] = {true, true, true, false, true, false, true};
-const char *const tensor_names[FixDSPHIntegrate::NTENSOR] = {"dsph_stress", "dsph_dstress",
-                                                             "dsph_v_eval", "dsph_v_end"};
-const int tensor_ncols[FixDSPHIntegrate::NTENSOR] = {6, 6, 3, 3};
-const bool tensor_carried[FixDSPHIntegrate::NTENSOR] = {true, false, true, true};
-}    // namespace
+using namespace DSPHState;
 
 /* ---------------------------------------------------------------------- */
 
 FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), max_damage_step(0.05), nlimited_damage(0), cfl(0.3), rho_lo(0.5),
-    rho_hi(2.0), dt_max_ratio(3.0), auto_dt(0), eval_valid(0), warned_dt(0), dt_stable(0.0),
-    ediss_local(0.0), efrac_local(0.0), power_prev(0.0), box_setup(0.0), nlimited_run_start(0),
-    pair(nullptr)
+    Fix(lmp, narg, arg), max_damage_step(0.05), cfl(0.3), rho_lo(0.5),
+    rho_hi(2.0), dt_max_ratio(3.0), auto_dt(0), warned_dt(0), dt_stable(0.0), power_prev(0.0),
+    box_setup(0.0), nlimited_run_start(0), pair(nullptr), store(nullptr)
 {
   if (narg < 3) error->all(FLERR, "Illegal fix dsph/integrate command: fix ID group dsph/integrate [keyword value ...]");
 
@@ -121,9 +113,6 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
                other->id);
 
   time_integrate = 1;
-  restart_global = 1;
-  restart_peratom = 1;
-  create_attribute = 1;
   scalar_flag = 1;
   vector_flag = 1;
   size_vector = 6;
@@ -132,31 +121,29 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
   // dt and time are intensive; counts and energies are sums
   extvector = -1;
   extlist = new int[6]{0, 1, 0, 1, 1, 1};
+}
 
-  nper_exchange = 0;
-  for (int s = 0; s < NSCALAR; ++s) {
-    int flag, cols;
-    index_scalar[s] = atom->find_custom(scalar_names[s], flag, cols);
-    if (index_scalar[s] >= 0 && (flag != 1 || cols != 0))
-      error->all(FLERR, "Fix dsph/integrate: custom property {} exists with another type",
-                 scalar_names[s]);
-    if (index_scalar[s] < 0) index_scalar[s] = atom->add_custom(scalar_names[s], 1, 0);
-    if (scalar_carried[s]) nper_exchange += 1;
-  }
-  for (int t = 0; t < NTENSOR; ++t) {
-    int flag, cols;
-    index_tensor[t] = atom->find_custom(tensor_names[t], flag, cols);
-    if (index_tensor[t] >= 0 && (flag != 1 || cols != tensor_ncols[t]))
-      error->all(FLERR, "Fix dsph/integrate: custom property {} exists with another type",
-                 tensor_names[t]);
-    if (index_tensor[t] < 0) index_tensor[t] = atom->add_custom(tensor_names[t], 1, tensor_ncols[t]);
-    if (tensor_carried[t]) nper_exchange += tensor_ncols[t];
-  }
+// the state fix is made here, not in the constructor: Modify has stored this
+// fix by now, so adding another one cannot take its slot
+void FixDSPHIntegrate::post_constructor()
+{
+  if (!DSPHCompat::find_fix_by_id(modify, fix_id))
+    modify->add_fix(std::string(fix_id) + " all DSPH/STATE");
+  state_fix();
+}
 
-  grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+// the state fix by ID, checked: the user may have deleted or replaced it
+FixDSPHState *FixDSPHIntegrate::state_fix()
+{
+  Fix *f = DSPHCompat::find_fix_by_id(modify, fix_id);
+  if (!f)
+    error->all(FLERR, "Fix dsph/integrate: the particle state (fix {}) was deleted; define fix "
+               "dsph/integrate again to start from a fresh state", fix_id);
+  auto *s = dynamic_cast<FixDSPHState *>(f);
+  if (!s)
+    error->all(FLERR, "Fix dsph/integrate: fix ID {} is reserved for the particle state, but it "
+               "is a fix of style {}", fix_id, f->style);
+  return s;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -164,31 +151,11 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
 FixDSPHIntegrate::~FixDSPHIntegrate()
 {
   delete[] extlist;
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
-  for (int s = 0; s < NSCALAR; ++s) atom->remove_custom(index_scalar[s], 1, 0);
-  for (int t = 0; t < NTENSOR; ++t) atom->remove_custom(index_tensor[t], 1, tensor_ncols[t]);
 }
 
 int FixDSPHIntegrate::setmask()
 {
-  // PRE_FORCE only so that LAMMPS calls setup_pre_force()
   return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
-}
-
-double *FixDSPHIntegrate::scalar(Scalar s) const
-{
-  return atom->dvector[index_scalar[s]];
-}
-
-double **FixDSPHIntegrate::tensor(Tensor t) const
-{
-  return atom->darray[index_tensor[t]];
-}
-
-int FixDSPHIntegrate::tensor_cols(Tensor t) const
-{
-  return tensor_ncols[t];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -198,7 +165,8 @@ void FixDSPHIntegrate::init()
   pair = dynamic_cast<PairDSPHSolid *>(force->pair_match("dsph/solid", 0));
   if (!pair)
     error->all(FLERR, "Fix dsph/integrate requires pair_style dsph/solid (alone or in hybrid)");
-  pair->set_integrator(this);
+  store = state_fix();
+  state.bind(atom);
   if (force->ftm2v != 1.0)
     error->all(FLERR, "Fix dsph/integrate requires 'units si' (materials are in SI units)");
 }
@@ -254,14 +222,30 @@ void FixDSPHIntegrate::setup_pre_force(int)
   // where the velocity was changed between runs (velocity, set, ...)
   double **ve = tensor(V_EVAL), **vend = tensor(V_END), **v = atom->v;
   for (int i = 0; i < atom->nlocal; ++i)
-    if (!eval_valid || v[i][0] != vend[i][0] || v[i][1] != vend[i][1] || v[i][2] != vend[i][2])
+    if (!store->eval_valid || v[i][0] != vend[i][0] || v[i][1] != vend[i][1] || v[i][2] != vend[i][2])
       for (int k = 0; k < 3; ++k) ve[i][k] = v[i][k];
+  // the rate of the current state starts the trapezoidal damage rule
+  const double *rate = pair->damage_rates();
+  double *dD = scalar(DDAMAGE);
+  for (int i = 0; i < atom->nlocal; ++i) dD[i] = rate[i];
+}
+
+/* ----------------------------------------------------------------------
+   the rates of the half-step state, then the state of the new step, which
+   the pair style turns into forces
+------------------------------------------------------------------------- */
+
+void FixDSPHIntegrate::pre_force(int)
+{
+  pair->rate_pass();
+  advance_state();
+  advance_damage(pair->damage_rates());
 }
 
 bigint FixDSPHIntegrate::count_limited()
 {
   bigint all = 0;
-  MPI_Allreduce(&nlimited_damage, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&state_fix()->nlimited_damage, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   return all;
 }
 
@@ -317,7 +301,7 @@ void FixDSPHIntegrate::initial_integrate(int)
   double **ve = tensor(V_EVAL);
 
   // the viscous force of the last evaluation acts over this half kick too
-  ediss_local += dth * power_prev;
+  store->ediss_local += dth * power_prev;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dth / (rmass ? rmass[i] : mass[type[i]]);
@@ -396,12 +380,12 @@ void FixDSPHIntegrate::advance_damage(const double *rate_new)
       bool limited = false;
       const double D_old = D[i];
       D[i] = DSPH::advance_damage(D[i], rate, dt, max_damage_step, &limited);
-      if (limited) nlimited_damage++;
+      if (limited) store->nlimited_damage++;
       if (D[i] > D_old) {
         // the energy the increment takes out of the acting stress
         const DSPH::Material &mat = pair->material_of_type(type[i]);
         const double vol = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
-        efrac_local += vol *
+        store->efrac_local += vol *
             DSPH::fracture_release_density(DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i],
                                            D_old, D[i], mat.K, mat.G);
       }
@@ -422,7 +406,7 @@ void FixDSPHIntegrate::final_integrate()
     const double dtfm = dth / (rmass ? rmass[i] : mass[type[i]]);
     for (int k = 0; k < 3; ++k) v[i][k] += dtfm * f[i][k];
   }
-  eval_valid = 1;
+  store->eval_valid = 1;
   check_sanity("final_integrate");
 }
 
@@ -491,7 +475,7 @@ void FixDSPHIntegrate::end_of_step()
   // at the middle of the interval that force acts over (second order); here
   // and not in final_integrate so that prescribed (ground) velocities count
   power_prev = pair->viscous_power(atom->v);
-  ediss_local += 0.5 * update->dt * power_prev;
+  store->ediss_local += 0.5 * update->dt * power_prev;
   // a runaway that escaped the per-particle check still must not stall
   // the binning of an ever larger shrink-wrapped box
   const double extent = box_extent();
@@ -538,159 +522,18 @@ double FixDSPHIntegrate::compute_vector(int n)
   return (double) nopen;
 }
 
+// the sums are read between runs too, where the state fix may be gone
 double FixDSPHIntegrate::fracture_energy()
 {
   double all = 0.0;
-  MPI_Allreduce(&efrac_local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&state_fix()->efrac_local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
 }
 
 double FixDSPHIntegrate::dissipated_energy()
 {
   double all = 0.0;
-  MPI_Allreduce(&ediss_local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&state_fix()->ediss_local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
 }
 
-/* ---------------------------------------------------------------------- */
-
-void FixDSPHIntegrate::grow_arrays(int nmax)
-{
-  for (int s = 0; s < NSCALAR; ++s)
-    memory->grow(atom->dvector[index_scalar[s]], nmax, scalar_names[s]);
-  for (int t = 0; t < NTENSOR; ++t)
-    memory->grow(atom->darray[index_tensor[t]], nmax, tensor_ncols[t], tensor_names[t]);
-}
-
-void FixDSPHIntegrate::copy_arrays(int i, int j, int)
-{
-  for (int s = 0; s < NSCALAR; ++s) scalar((Scalar) s)[j] = scalar((Scalar) s)[i];
-  for (int t = 0; t < NTENSOR; ++t) {
-    double **a = tensor((Tensor) t);
-    for (int k = 0; k < tensor_ncols[t]; ++k) a[j][k] = a[i][k];
-  }
-}
-
-void FixDSPHIntegrate::set_arrays(int i)
-{
-  for (int s = 0; s < NSCALAR; ++s) scalar((Scalar) s)[i] = 0.0;
-  for (int t = 0; t < NTENSOR; ++t) {
-    double **a = tensor((Tensor) t);
-    for (int k = 0; k < tensor_ncols[t]; ++k) a[i][k] = 0.0;
-  }
-}
-
-int FixDSPHIntegrate::pack_exchange(int i, double *buf)
-{
-  int m = 0;
-  for (int s = 0; s < NSCALAR; ++s)
-    if (scalar_carried[s]) buf[m++] = scalar((Scalar) s)[i];
-  for (int t = 0; t < NTENSOR; ++t)
-    if (tensor_carried[t]) {
-      double **a = tensor((Tensor) t);
-      for (int k = 0; k < tensor_ncols[t]; ++k) buf[m++] = a[i][k];
-    }
-  return m;
-}
-
-int FixDSPHIntegrate::unpack_exchange(int i, double *buf)
-{
-  set_arrays(i);
-  int m = 0;
-  for (int s = 0; s < NSCALAR; ++s)
-    if (scalar_carried[s]) scalar((Scalar) s)[i] = buf[m++];
-  for (int t = 0; t < NTENSOR; ++t)
-    if (tensor_carried[t]) {
-      double **a = tensor((Tensor) t);
-      for (int k = 0; k < tensor_ncols[t]; ++k) a[i][k] = buf[m++];
-    }
-  return m;
-}
-
-int FixDSPHIntegrate::pack_restart(int i, double *buf)
-{
-  buf[0] = nper_exchange + 1;
-  pack_exchange(i, buf + 1);
-  // a restart file is a continuation point: its velocity is the one to
-  // compare with when it is read (it may be written in the middle of a run)
-  int m = 1;
-  for (int s = 0; s < NSCALAR; ++s)
-    if (scalar_carried[s]) ++m;
-  for (int t = 0; t < NTENSOR; ++t) {
-    if (!tensor_carried[t]) continue;
-    if (t == V_END)
-      for (int k = 0; k < 3; ++k) buf[m + k] = atom->v[i][k];
-    m += tensor_ncols[t];
-  }
-  return nper_exchange + 1;
-}
-
-void FixDSPHIntegrate::unpack_restart(int nlocal, int nth)
-{
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
-  if (static_cast<int>(extra[nlocal][m]) != nper_exchange + 1)
-    error->one(FLERR, "Fix dsph/integrate: per-atom restart data has {} values, expected {}",
-               static_cast<int>(extra[nlocal][m]) - 1, nper_exchange);
-  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
-}
-
-int FixDSPHIntegrate::size_restart(int)
-{
-  return nper_exchange + 1;
-}
-
-int FixDSPHIntegrate::maxsize_restart()
-{
-  return nper_exchange + 1;
-}
-
-// format check of the global record: the per-atom size, plus 1000 since
-// the record holds the simulated time and each rank's partial sums
-static double restart_format(int nper_exchange)
-{
-  return 1000.0 + nper_exchange;
-}
-
-void FixDSPHIntegrate::write_restart(FILE *fp)
-{
-  const double ediss = dissipated_energy(), efrac = fracture_energy();
-  bigint nlim = 0;
-  MPI_Allreduce(&nlimited_damage, &nlim, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  const double part[3] = {(double) nlimited_damage, ediss_local, efrac_local};
-  const std::vector<double> parts = DSPHRestart::gather_partials(world, part, 3);
-  if (comm->me == 0) {
-    // read_restart of LAMMPS 29Sep2021 starts the simulated time at 0
-    const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-    std::vector<double> list = {(double) eval_valid, (double) nlim,
-                                restart_format(nper_exchange), ediss, efrac, time};
-    list.insert(list.end(), parts.begin(), parts.end());
-    int size = static_cast<int>(list.size() * sizeof(double));
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list.data(), sizeof(double), list.size(), fp);
-  }
-}
-
-void FixDSPHIntegrate::restart(char *buf)
-{
-  auto *list = (double *) buf;
-  if (list[2] != restart_format(nper_exchange))
-    error->all(FLERR, "Fix dsph/integrate: restart file was written by an incompatible version");
-  eval_valid = static_cast<int>(list[0]);
-  const double totals[3] = {list[1], list[3], list[4]};
-  double part[3];
-  DSPHRestart::restore_partials(world, list + 6, 3, totals, part);
-  nlimited_damage = static_cast<bigint>(part[0]);
-  ediss_local = part[1];
-  efrac_local = part[2];
-  update->atime = list[5];
-  update->atimestep = update->ntimestep;
-}
-
-double FixDSPHIntegrate::memory_usage()
-{
-  int n = NSCALAR;
-  for (int t = 0; t < NTENSOR; ++t) n += tensor_ncols[t];
-  return (double) atom->nmax * n * sizeof(double);
-}

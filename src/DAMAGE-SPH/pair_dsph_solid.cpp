@@ -4,8 +4,6 @@
 
 #include "pair_dsph_solid.h"
 
-#include "fix_dsph_integrate.h"
-
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -16,6 +14,7 @@
 #include "dsph_elastic.h"
 #include "dsph_fracture_energy.h"
 #include "dsph_principal.h"
+#include "dsph_state.h"
 #include "dsph_viscosity.h"
 #include "error.h"
 #include "force.h"
@@ -31,7 +30,7 @@
 #include <fstream>
 
 using namespace LAMMPS_NS;
-using FI = FixDSPHIntegrate;
+using namespace DSPHState;
 
 namespace {
 // forward communication: before pass 1 the ghosts need v_eval and rho, before
@@ -57,8 +56,9 @@ inline void add_outer(double *M, double c, double ax, double ay, double az, doub
 PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     Pair(lmp), dx(0.0), hfac(1.25), h(0.0), cut_global(0.0),
     kernel_type(DSPH::KernelType::CubicSpline), visc_alpha(1.0), visc_beta(1.0), art_eps(0.3),
-    art_n(4), flaws(0), full_list(0), vgrad_correct(0), flaw_seed(0), integrator(nullptr), nmax(0), sig_rho2(nullptr),
-    art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), dmg_rate(nullptr), comm_stage(0), reverse_stage(0)
+    art_n(4), flaws(0), full_list(0), vgrad_correct(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
+    art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), dmg_rate(nullptr), comm_stage(0), reverse_stage(0),
+    rates_fresh(false)
 {
   single_enable = 0;
   restartinfo = 0;    // like many-body styles: pair_style and pair_coeff are re-issued
@@ -299,9 +299,21 @@ void PairDSPHSolid::init_style()
   if (strcmp(update->unit_style, "si") != 0)
     error->all(FLERR, "Pair style dsph/solid requires 'units si', not units {}", update->unit_style);
   if (!atom->tag_enable) error->all(FLERR, "Pair style dsph/solid requires atom IDs");
-  integrator = dynamic_cast<FixDSPHIntegrate *>(DSPHCompat::find_fix_by_style(modify, "dsph/integrate"));
-  if (!integrator)
-    error->all(FLERR, "Pair style dsph/solid requires fix dsph/integrate (it holds the particle state)");
+  // the integrator advances the state (fix pre_force); found by style, so
+  // the pair style needs none of its interface
+  if (!DSPHCompat::find_fix_by_style(modify, "dsph/integrate"))
+    error->all(FLERR, "Pair style dsph/solid requires fix dsph/integrate (it advances the "
+                      "particle state)");
+  if (!state.bind(atom))
+    error->all(FLERR, "Pair style dsph/solid: the per-particle state (custom per-atom arrays "
+                      "dsph_rho, dsph_stress, ...) is missing; fix {} was deleted", fix_id);
+  // the state is a rate form (rho and S are integrated in time, not
+  // functions of the positions): there is no energy to minimise
+  if (update->whichflag == 2)
+    error->all(FLERR, "Pair style dsph/solid cannot be used with minimize: density and stress "
+                      "are integrated in time, not functions of the positions, so there is no "
+                      "potential energy to minimise; relax a scene with a damped run instead "
+                      "(fix viscous, see examples/koyna)");
   if (materials.empty()) error->all(FLERR, "Pair style dsph/solid: pair_coeff has not been set");
   DSPHCompat::request_neighbor_list(this, neighbor, instance_me, full_list);
   // sum r.F over owned and ghost atoms is only the virial with a half list
@@ -341,8 +353,8 @@ void PairDSPHSolid::grow_work(int n)
 void PairDSPHSolid::particle_stresses(int nall)
 {
   int *type = atom->type;
-  double *rhoe = integrator->scalar(FI::RHO), *De = integrator->scalar(FI::DAMAGE);
-  double **Se = integrator->tensor(FI::STRESS);
+  double *rhoe = state.scalar(RHO), *De = state.scalar(DAMAGE);
+  double **Se = state.tensor(STRESS);
   const int dim = domain->dimension;
   for (int i = 0; i < nall; ++i) {
     const int im = map[type[i]];
@@ -391,7 +403,7 @@ void PairDSPHSolid::correct_gradient(double *L, double *B) const
 void PairDSPHSolid::particle_rates()
 {
   int *type = atom->type;
-  double **S = integrator->tensor(FI::STRESS), **dS = integrator->tensor(FI::DSTRESS);
+  double **S = state.tensor(STRESS), **dS = state.tensor(DSTRESS);
   const double hdt = 0.5 * update->dt;
   for (int i = 0; i < atom->nlocal; ++i) {
     const int im = map[type[i]];
@@ -414,14 +426,14 @@ void PairDSPHSolid::particle_rates()
    decomposition per damageable particle and step)
 ------------------------------------------------------------------------- */
 
-void PairDSPHSolid::damage_rates(double *rate)
+void PairDSPHSolid::eval_damage_rates(double *rate)
 {
   int *type = atom->type;
   tagint *tag = atom->tag;
-  double *rho = integrator->scalar(FI::RHO), *D = integrator->scalar(FI::DAMAGE);
-  double *eps_eff = integrator->scalar(FI::EPS_EFF), *eps_min = integrator->scalar(FI::EPS_MIN);
-  double *vol0 = integrator->scalar(FI::VOL0);
-  double **S = integrator->tensor(FI::STRESS);
+  double *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
+  double *eps_eff = state.scalar(EPS_EFF), *eps_min = state.scalar(EPS_MIN);
+  double *vol0 = state.scalar(VOL0);
+  double **S = state.tensor(STRESS);
   for (int i = 0; i < atom->nlocal; ++i) {
     rate[i] = 0.0;
     const int im = map[type[i]];
@@ -443,26 +455,78 @@ void PairDSPHSolid::damage_rates(double *rate)
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   rate pass, called by fix dsph/integrate from pre_force: density rate and
+   velocity gradient at the half-step state, deviatoric stress rate
+------------------------------------------------------------------------- */
+
+void PairDSPHSolid::rate_pass()
+{
+  if (atom->nmax > nmax) grow_work(atom->nmax);
+  if (kernel_type == DSPH::KernelType::CubicSpline)
+    rates_for<DSPH::CubicSpline>();
+  else
+    rates_for<DSPH::WendlandC2>();
+  particle_rates();
+  rates_fresh = true;
+}
+
+template <class Shape> void PairDSPHSolid::rates_for()
+{
+  const bool newton = force->newton_pair;
+  comm_stage = COMM_VEL_RHO;
+  DSPHCompat::forward_comm(comm, this);
+  const int nall = atom->nlocal + atom->nghost;
+  double *drho = state.scalar(DRHO);
+  for (int i = 0; i < nall; ++i) {
+    drho[i] = 0.0;
+    for (int k = 0; k < 9; ++k) vgrad[i][k] = vmoment[i][k] = 0.0;
+  }
+  if (full_list) {
+    if (vgrad_correct) eval_rates<Shape, 0, 1, 1>(); else eval_rates<Shape, 0, 1, 0>();
+  } else if (newton) {
+    if (vgrad_correct) eval_rates<Shape, 1, 0, 1>(); else eval_rates<Shape, 1, 0, 0>();
+    reverse_stage = REVERSE_RATES;
+    DSPHCompat::reverse_comm(comm, this);
+  } else {
+    if (vgrad_correct) eval_rates<Shape, 0, 0, 1>(); else eval_rates<Shape, 0, 0, 0>();
+  }
+}
+
+const double *PairDSPHSolid::damage_rates()
+{
+  if (atom->nmax > nmax) grow_work(atom->nmax);
+  eval_damage_rates(dmg_rate);
+  return dmg_rate;
+}
+
+/* ----------------------------------------------------------------------
+   forces of the current state; the state is not changed, so run 0, rerun
+   and repeated evaluations are safe
+------------------------------------------------------------------------- */
+
 void PairDSPHSolid::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (!integrator) error->all(FLERR, "Pair style dsph/solid: fix dsph/integrate is missing");
   if (atom->nmax > nmax) grow_work(atom->nmax);
 
-  // in a run's setup the state is not advanced: forces of the current state
-  const bool advance = !update->setupflag;
+  // ghosts need v_eval for the viscosity; the rate pass of this step sent it
+  if (!rates_fresh) {
+    comm_stage = COMM_VEL_RHO;
+    DSPHCompat::forward_comm(comm, this);
+  }
+  rates_fresh = false;
   if (kernel_type == DSPH::KernelType::CubicSpline)
-    eval_passes<DSPH::CubicSpline>(advance);
+    forces_of_state<DSPH::CubicSpline>();
   else
-    eval_passes<DSPH::WendlandC2>(advance);
+    forces_of_state<DSPH::WendlandC2>();
 
-  // elastic strain energy of the acting stress of the (advanced) state as
-  // the pair energy
+  // elastic strain energy of the acting stress as the pair energy
   if (eflag) {
     int *type = atom->type;
-    double *rho = integrator->scalar(FI::RHO), *rmass = atom->rmass, *mass = atom->mass;
-    double *D = integrator->scalar(FI::DAMAGE);
-    double **S = integrator->tensor(FI::STRESS);
+    double *rho = state.scalar(RHO), *rmass = atom->rmass, *mass = atom->mass;
+    double *D = state.scalar(DAMAGE);
+    double **S = state.tensor(STRESS);
     for (int i = 0; i < atom->nlocal; ++i) {
       const int im = map[type[i]];
       if (im < 0) continue;
@@ -478,37 +542,9 @@ void PairDSPHSolid::compute(int eflag, int vflag)
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-template <class Shape> void PairDSPHSolid::eval_passes(bool rates)
+template <class Shape> void PairDSPHSolid::forces_of_state()
 {
   const bool newton = force->newton_pair;
-  comm_stage = COMM_VEL_RHO;
-  DSPHCompat::forward_comm(comm, this);
-  if (rates) {
-    const int nall = atom->nlocal + atom->nghost;
-    double *drho = integrator->scalar(FI::DRHO);
-    for (int i = 0; i < nall; ++i) {
-      drho[i] = 0.0;
-      for (int k = 0; k < 9; ++k) vgrad[i][k] = vmoment[i][k] = 0.0;
-    }
-    if (full_list) {
-      if (vgrad_correct) eval_rates<Shape, 0, 1, 1>(); else eval_rates<Shape, 0, 1, 0>();
-    } else if (newton) {
-      if (vgrad_correct) eval_rates<Shape, 1, 0, 1>(); else eval_rates<Shape, 1, 0, 0>();
-      reverse_stage = REVERSE_RATES;
-      DSPHCompat::reverse_comm(comm, this);
-    } else {
-      if (vgrad_correct) eval_rates<Shape, 0, 0, 1>(); else eval_rates<Shape, 0, 0, 0>();
-    }
-    particle_rates();
-    integrator->advance_state();
-    damage_rates(dmg_rate);
-    integrator->advance_damage(dmg_rate);
-  } else {
-    // setup: the rate of the current state starts the trapezoidal rule
-    damage_rates(dmg_rate);
-    double *dD = integrator->scalar(FI::DDAMAGE);
-    for (int i = 0; i < atom->nlocal; ++i) dD[i] = dmg_rate[i];
-  }
   comm_stage = COMM_STATE;
   DSPHCompat::forward_comm(comm, this);
   particle_stresses(atom->nlocal + atom->nghost);
@@ -560,8 +596,8 @@ template <class Shape, int NEWTON, int FULL, int CORR> void PairDSPHSolid::eval_
   int *type = atom->type;
   double *rmass = atom->rmass, *mass = atom->mass;
   const int nlocal = atom->nlocal;
-  double *rho = integrator->scalar(FI::RHO), *drho = integrator->scalar(FI::DRHO);
-  double **ve = integrator->tensor(FI::V_EVAL);
+  double *rho = state.scalar(RHO), *drho = state.scalar(DRHO);
+  double **ve = state.tensor(V_EVAL);
   const DSPH::Kernel<Shape> kernel(domain->dimension, h);
   const double cutsq_global = cut_global * cut_global;
   // the half-step velocity belongs to the half-step positions x - dt/2 v:
@@ -622,8 +658,8 @@ template <class Shape, int NEWTON, int FULL, int VISC, int ART> void PairDSPHSol
   int *type = atom->type;
   double *rmass = atom->rmass, *mass = atom->mass;
   const int nlocal = atom->nlocal;
-  double *rho = integrator->scalar(FI::RHO);
-  double **ve = integrator->tensor(FI::V_EVAL);
+  double *rho = state.scalar(RHO);
+  double **ve = state.tensor(V_EVAL);
 
   const DSPH::Kernel<Shape> kernel(domain->dimension, h);
   const double cutsq_global = cut_global * cut_global;
@@ -720,8 +756,8 @@ template <class Shape, int NEWTON, int FULL, int VISC, int ART> void PairDSPHSol
 
 int PairDSPHSolid::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
 {
-  double *rho = integrator->scalar(FI::RHO), *D = integrator->scalar(FI::DAMAGE);
-  double **S = integrator->tensor(FI::STRESS), **ve = integrator->tensor(FI::V_EVAL);
+  double *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
+  double **S = state.tensor(STRESS), **ve = state.tensor(V_EVAL);
   // periodic images in a box deformed with 'remap v' move with the box
   double dv[3] = {0.0, 0.0, 0.0};
   const bool vremap = pbc_flag && domain->deform_vremap;
@@ -752,8 +788,8 @@ int PairDSPHSolid::pack_forward_comm(int n, int *list, double *buf, int pbc_flag
 
 void PairDSPHSolid::unpack_forward_comm(int n, int first, double *buf)
 {
-  double *rho = integrator->scalar(FI::RHO), *D = integrator->scalar(FI::DAMAGE);
-  double **S = integrator->tensor(FI::STRESS), **ve = integrator->tensor(FI::V_EVAL);
+  double *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
+  double **S = state.tensor(STRESS), **ve = state.tensor(V_EVAL);
   int m = 0;
   for (int i = first; i < first + n; ++i) {
     if (comm_stage == COMM_VEL_RHO) {
@@ -771,7 +807,7 @@ void PairDSPHSolid::unpack_forward_comm(int n, int first, double *buf)
 
 int PairDSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 {
-  double *drho = integrator->scalar(FI::DRHO);
+  double *drho = state.scalar(DRHO);
   int m = 0;
   for (int i = first; i < first + n; ++i) {
     if (reverse_stage == REVERSE_RATES) {
@@ -787,7 +823,7 @@ int PairDSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 
 void PairDSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  double *drho = integrator->scalar(FI::DRHO);
+  double *drho = state.scalar(DRHO);
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const int j = list[k];

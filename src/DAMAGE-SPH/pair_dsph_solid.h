@@ -1,10 +1,12 @@
 /* -*- c++ -*- DAMAGE-SPH: pair_style dsph/solid
    SPH sums of elastic-solid dynamics (Gray, Monaghan & Swift 2001) over a
-   half (default) or full neighbour list, in two passes per step: (1) density rate and
-   velocity gradient -> stress and damage rates, which fix dsph/integrate
-   applies; (2) stress divergence of the new state with artificial
-   viscosity and artificial stress; Grady-Kipp damage degrades the tensile
-   principal stresses. The per-particle state lives in the fix. */
+   half (default) or full neighbour list, in two passes per step: (1) the
+   rate pass, density rate and velocity gradient -> stress and damage rates,
+   which fix dsph/integrate calls from pre_force and applies; (2) compute():
+   stress divergence of the current state with artificial viscosity and
+   artificial stress; Grady-Kipp damage degrades the tensile principal
+   stresses. The per-particle state is found by name (dsph_state.h); this
+   style never changes it, so run 0, rerun and write_dump are safe. */
 
 #ifdef PAIR_CLASS
 // clang-format off
@@ -19,12 +21,11 @@ PairStyle(dsph/solid,PairDSPHSolid);
 
 #include "dsph_kernel.h"
 #include "dsph_material.h"
+#include "dsph_state.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
-
-class FixDSPHIntegrate;
 
 class PairDSPHSolid : public Pair {
  public:
@@ -41,8 +42,13 @@ class PairDSPHSolid : public Pair {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
+  // for fix dsph/integrate: the rate pass (forward comm, pass 1, reverse
+  // comm, dS/dt into the state), and d(D^1/3)/dt of the current state per
+  // owned particle (a work array of this style, valid until the next call)
+  void rate_pass();
+  const double *damage_rates();
+
   // for fix dsph/integrate and the computes
-  void set_integrator(FixDSPHIntegrate *fix) { integrator = fix; }
   bool handles_type(int itype) const { return map && map[itype] >= 0; }
   const DSPH::Material &material_of_type(int itype) const { return materials[map[itype]]; }
   double smoothing_length() const { return h; }
@@ -65,7 +71,7 @@ class PairDSPHSolid : public Pair {
   bigint flaw_seed;
 
   std::vector<DSPH::Material> materials;
-  FixDSPHIntegrate *integrator;
+  DSPHState::View state;
 
   // per-particle work arrays (owned + ghost)
   int nmax;
@@ -77,18 +83,20 @@ class PairDSPHSolid : public Pair {
   double *dmg_rate;     // d(D^1/3)/dt of the advanced state
   int comm_stage;       // which fields pack_forward_comm sends
   int reverse_stage;    // which fields pack_reverse_comm sends
+  bool rates_fresh;     // the rate pass of this step has sent v_eval to the ghosts
 
   void allocate();
   void grow_work(int);
   void read_materials(const char *file, std::vector<DSPH::Material> &out);
   template <class Shape, int NEWTON, int FULL, int CORR> void eval_rates();
   template <class Shape, int NEWTON, int FULL, int VISC, int ART> void eval_forces();
-  template <class Shape> void eval_passes(bool rates);
+  template <class Shape> void rates_for();
+  template <class Shape> void forces_of_state();
   template <class Shape, int NEWTON, int FULL> void forces_for(bool visc, bool artflag);
   void particle_stresses(int nall);
   void particle_rates();
   void correct_gradient(double *L, double *B) const;
-  void damage_rates(double *rate);
+  void eval_damage_rates(double *rate);
 };
 
 }    // namespace LAMMPS_NS

@@ -45,7 +45,13 @@ pyenv = dict(os.environ, PYTHONPATH=os.path.join(prefix, "lib", "python3", "dist
 pyenv.pop("DSPH_PYTHON_LIB", None)
 p = subprocess.run([sys.executable, "-c", code], env=pyenv, stdout=subprocess.PIPE,
                    stderr=subprocess.STDOUT, universal_newlines=True, cwd=top)
-check(p.returncode == 0 and "registered 6 " + os.path.join(prefix, "lib") in p.stdout,
-      "installed dsph module registers 6 styles from the installed library", p.stdout)
+# as many styles as the package's own lmp lists under "DAMAGE-SPH styles"
+h = subprocess.run(["lmp", "-h"], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                   universal_newlines=True, timeout=60).stdout
+section = h.split("DAMAGE-SPH styles")[1].split("\n\n")[1]
+nstyles = len([l for l in section.splitlines() if l.split()[:1] in (["pair_style"], ["fix"], ["compute"])])
+check(p.returncode == 0 and "registered {} ".format(nstyles) + os.path.join(prefix, "lib") in p.stdout,
+      "installed dsph module registers the {} styles lmp -h lists, from the installed library".format(nstyles),
+      p.stdout)
 shutil.rmtree(top, ignore_errors=True)
 shutil.rmtree(prefix, ignore_errors=True)

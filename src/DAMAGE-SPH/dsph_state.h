@@ -1,0 +1,74 @@
+/* -*- c++ -*- DAMAGE-SPH: names of the per-particle state and a view of it.
+   The state lives in named custom per-atom arrays (atom->add_custom), owned
+   by the internal fix DSPH/STATE. The pair style, the integrator and the
+   computes find them by name here, so none of them includes another's
+   header; dump custom d_dsph_rho, d2_dsph_stress[1] ... reads them too. */
+
+#ifndef LMP_DSPH_STATE_H
+#define LMP_DSPH_STATE_H
+
+#include "atom.h"
+
+namespace LAMMPS_NS {
+namespace DSPHState {
+
+  // V_EVAL: the velocity the rates and the viscosity of the current step are
+  // evaluated with (half step); V_END: velocity at the end of the last run,
+  // to see what the user changed between runs
+  enum Scalar { RHO, DAMAGE, VOL0, DRHO, DDAMAGE, EPS_EFF, EPS_MIN, NSCALAR };
+  enum Tensor { STRESS, DSTRESS, V_EVAL, V_END, NTENSOR };
+
+  constexpr const char *scalar_names[NSCALAR] = {"dsph_rho",     "dsph_damage",  "dsph_vol0",
+                                                 "dsph_drho",    "dsph_ddamage", "dsph_eps_eff",
+                                                 "dsph_eps_min"};
+  // which values move with an atom between ranks and into restart files:
+  // drho and eps_eff are recomputed every step; ddamage is the start rate of
+  // the next trapezoidal damage step and must travel along
+  constexpr bool scalar_carried[NSCALAR] = {true, true, true, false, true, false, true};
+  constexpr const char *tensor_names[NTENSOR] = {"dsph_stress", "dsph_dstress", "dsph_v_eval",
+                                                 "dsph_v_end"};
+  constexpr int tensor_cols[NTENSOR] = {6, 6, 3, 3};
+  constexpr bool tensor_carried[NTENSOR] = {true, false, true, true};
+
+  // ID of the fix that owns the arrays
+  constexpr const char *fix_id = "DSPH_STATE";
+
+  // indices of the arrays in atom->dvector / atom->darray; the pointers
+  // themselves change whenever the arrays grow, so they are fetched per use
+  class View {
+   public:
+    // false if any array is missing or has another shape
+    bool bind(Atom *atom)
+    {
+      atom_ = atom;
+      bool ok = true;
+      for (int s = 0; s < NSCALAR; ++s) {
+        int flag = -1, cols = -1;
+        iscalar_[s] = atom->find_custom(scalar_names[s], flag, cols);
+        ok = ok && iscalar_[s] >= 0 && flag == 1 && cols == 0;
+      }
+      for (int t = 0; t < NTENSOR; ++t) {
+        int flag = -1, cols = -1;
+        itensor_[t] = atom->find_custom(tensor_names[t], flag, cols);
+        ok = ok && itensor_[t] >= 0 && flag == 1 && cols == tensor_cols[t];
+      }
+      bound_ = ok;
+      return ok;
+    }
+    bool bound() const { return bound_; }
+    double *scalar(Scalar s) const { return atom_->dvector[iscalar_[s]]; }
+    double **tensor(Tensor t) const { return atom_->darray[itensor_[t]]; }
+    int index(Scalar s) const { return iscalar_[s]; }
+    int index(Tensor t) const { return itensor_[t]; }
+
+   private:
+    Atom *atom_ = nullptr;
+    bool bound_ = false;
+    int iscalar_[NSCALAR] = {};
+    int itensor_[NTENSOR] = {};
+  };
+
+}    // namespace DSPHState
+}    // namespace LAMMPS_NS
+
+#endif

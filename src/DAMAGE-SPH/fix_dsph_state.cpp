@@ -1,0 +1,201 @@
+// DAMAGE-SPH: fix DSPH/STATE -- storage, migration and restart of the
+// per-particle state and of the running sums.
+
+#include "fix_dsph_state.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "dsph_restart.h"
+#include "error.h"
+#include "memory.h"
+#include "update.h"
+
+#include <vector>
+
+using namespace LAMMPS_NS;
+using namespace DSPHState;
+
+FixDSPHState::FixDSPHState(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+{
+  if (narg != 3)
+    error->all(FLERR, "Fix DSPH/STATE takes no arguments (it is created by fix dsph/integrate)");
+
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+
+  nper_exchange = 0;
+  for (int s = 0; s < NSCALAR; ++s) {
+    int flag, cols;
+    if (atom->find_custom(scalar_names[s], flag, cols) >= 0)
+      error->all(FLERR, "Fix DSPH/STATE: custom per-atom property {} exists already",
+                 scalar_names[s]);
+    atom->add_custom(scalar_names[s], 1, 0);
+    if (scalar_carried[s]) nper_exchange += 1;
+  }
+  for (int t = 0; t < NTENSOR; ++t) {
+    int flag, cols;
+    if (atom->find_custom(tensor_names[t], flag, cols) >= 0)
+      error->all(FLERR, "Fix DSPH/STATE: custom per-atom property {} exists already",
+                 tensor_names[t]);
+    atom->add_custom(tensor_names[t], 1, tensor_cols[t]);
+    if (tensor_carried[t]) nper_exchange += tensor_cols[t];
+  }
+  state.bind(atom);
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+}
+
+FixDSPHState::~FixDSPHState()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  for (int s = 0; s < NSCALAR; ++s) atom->remove_custom(state.index((Scalar) s), 1, 0);
+  for (int t = 0; t < NTENSOR; ++t)
+    atom->remove_custom(state.index((Tensor) t), 1, tensor_cols[t]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDSPHState::grow_arrays(int nmax)
+{
+  for (int s = 0; s < NSCALAR; ++s)
+    memory->grow(atom->dvector[state.index((Scalar) s)], nmax, scalar_names[s]);
+  for (int t = 0; t < NTENSOR; ++t)
+    memory->grow(atom->darray[state.index((Tensor) t)], nmax, tensor_cols[t], tensor_names[t]);
+}
+
+void FixDSPHState::copy_arrays(int i, int j, int)
+{
+  for (int s = 0; s < NSCALAR; ++s) state.scalar((Scalar) s)[j] = state.scalar((Scalar) s)[i];
+  for (int t = 0; t < NTENSOR; ++t) {
+    double **a = state.tensor((Tensor) t);
+    for (int k = 0; k < tensor_cols[t]; ++k) a[j][k] = a[i][k];
+  }
+}
+
+void FixDSPHState::set_arrays(int i)
+{
+  for (int s = 0; s < NSCALAR; ++s) state.scalar((Scalar) s)[i] = 0.0;
+  for (int t = 0; t < NTENSOR; ++t) {
+    double **a = state.tensor((Tensor) t);
+    for (int k = 0; k < tensor_cols[t]; ++k) a[i][k] = 0.0;
+  }
+}
+
+int FixDSPHState::pack_exchange(int i, double *buf)
+{
+  int m = 0;
+  for (int s = 0; s < NSCALAR; ++s)
+    if (scalar_carried[s]) buf[m++] = state.scalar((Scalar) s)[i];
+  for (int t = 0; t < NTENSOR; ++t)
+    if (tensor_carried[t]) {
+      double **a = state.tensor((Tensor) t);
+      for (int k = 0; k < tensor_cols[t]; ++k) buf[m++] = a[i][k];
+    }
+  return m;
+}
+
+int FixDSPHState::unpack_exchange(int i, double *buf)
+{
+  set_arrays(i);
+  int m = 0;
+  for (int s = 0; s < NSCALAR; ++s)
+    if (scalar_carried[s]) state.scalar((Scalar) s)[i] = buf[m++];
+  for (int t = 0; t < NTENSOR; ++t)
+    if (tensor_carried[t]) {
+      double **a = state.tensor((Tensor) t);
+      for (int k = 0; k < tensor_cols[t]; ++k) a[i][k] = buf[m++];
+    }
+  return m;
+}
+
+int FixDSPHState::pack_restart(int i, double *buf)
+{
+  buf[0] = nper_exchange + 1;
+  pack_exchange(i, buf + 1);
+  // a restart file is a continuation point: its velocity is the one to
+  // compare with when it is read (it may be written in the middle of a run)
+  int m = 1;
+  for (int s = 0; s < NSCALAR; ++s)
+    if (scalar_carried[s]) ++m;
+  for (int t = 0; t < NTENSOR; ++t) {
+    if (!tensor_carried[t]) continue;
+    if (t == V_END)
+      for (int k = 0; k < 3; ++k) buf[m + k] = atom->v[i][k];
+    m += tensor_cols[t];
+  }
+  return nper_exchange + 1;
+}
+
+void FixDSPHState::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
+  if (static_cast<int>(extra[nlocal][m]) != nper_exchange + 1)
+    error->one(FLERR, "Fix DSPH/STATE: per-atom restart data has {} values, expected {}",
+               static_cast<int>(extra[nlocal][m]) - 1, nper_exchange);
+  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+}
+
+int FixDSPHState::size_restart(int)
+{
+  return nper_exchange + 1;
+}
+
+int FixDSPHState::maxsize_restart()
+{
+  return nper_exchange + 1;
+}
+
+// format check of the global record: the per-atom size, plus 2000 since the
+// record holds the simulated time and each rank's partial sums
+static double restart_format(int nper_exchange)
+{
+  return 2000.0 + nper_exchange;
+}
+
+void FixDSPHState::write_restart(FILE *fp)
+{
+  const double part[3] = {(double) nlimited_damage, ediss_local, efrac_local};
+  double total[3];
+  MPI_Allreduce(part, total, 3, MPI_DOUBLE, MPI_SUM, world);
+  const std::vector<double> parts = DSPHRestart::gather_partials(world, part, 3);
+  if (comm->me == 0) {
+    // read_restart of LAMMPS 29Sep2021 starts the simulated time at 0
+    const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    std::vector<double> list = {(double) eval_valid, total[0], restart_format(nper_exchange),
+                                total[1], total[2], time};
+    list.insert(list.end(), parts.begin(), parts.end());
+    int size = static_cast<int>(list.size() * sizeof(double));
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
+  }
+}
+
+void FixDSPHState::restart(char *buf)
+{
+  auto *list = (double *) buf;
+  if (list[2] != restart_format(nper_exchange))
+    error->all(FLERR, "Fix DSPH/STATE: restart file was written by an incompatible version");
+  eval_valid = static_cast<int>(list[0]);
+  const double totals[3] = {list[1], list[3], list[4]};
+  double part[3];
+  DSPHRestart::restore_partials(world, list + 6, 3, totals, part);
+  nlimited_damage = static_cast<bigint>(part[0]);
+  ediss_local = part[1];
+  efrac_local = part[2];
+  update->atime = list[5];
+  update->atimestep = update->ntimestep;
+}
+
+double FixDSPHState::memory_usage()
+{
+  int n = NSCALAR;
+  for (int t = 0; t < NTENSOR; ++t) n += tensor_cols[t];
+  return (double) atom->nmax * n * sizeof(double);
+}

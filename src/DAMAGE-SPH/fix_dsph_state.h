@@ -1,0 +1,62 @@
+/* -*- c++ -*- DAMAGE-SPH: fix DSPH/STATE (internal)
+   Owns everything of a dsph/solid simulation that outlives one integrator:
+   the per-particle state as named custom per-atom arrays (dsph_state.h),
+   their migration between ranks and their restart record, and the running
+   sums that restart files continue (dissipated and fracture energy, damage
+   cap count). fix dsph/integrate creates it with ID DSPH_STATE when none
+   exists and leaves it behind when it is deleted, so 'unfix' and 'fix'
+   again (to change cfl, say) continue the same state. 'unfix DSPH_STATE'
+   discards the state. */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(DSPH/STATE,FixDSPHState);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_DSPH_STATE_H
+#define LMP_FIX_DSPH_STATE_H
+
+#include "fix.h"
+
+#include "dsph_state.h"
+
+namespace LAMMPS_NS {
+
+class FixDSPHState : public Fix {
+ public:
+  FixDSPHState(class LAMMPS *, int, char **);
+  ~FixDSPHState() override;
+  int setmask() override { return 0; }
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+
+  const DSPHState::View &view() const { return state; }
+
+  // this rank's partial sums; the totals are MPI sums over the ranks
+  double ediss_local = 0.0;    // artificial-viscosity dissipation
+  double efrac_local = 0.0;    // energy released by damage increments
+  bigint nlimited_damage = 0;  // particle-steps where the damage cap acted
+  // set once a step has completed: the stored half-step velocities are valid
+  int eval_valid = 0;
+
+ private:
+  DSPHState::View state;
+  int nper_exchange;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
