@@ -2,20 +2,36 @@
 # Cost of the damage model: the same elastic block (loading far below the
 # damage threshold) as a damage-resistant material (basalt: no damage work)
 # and as a Grady-Kipp material (concrete: one eigen decomposition per
-# particle and step for the effective strain). Median of 3, one core.
+# particle and step for the effective strain). Median of 3, one core, us
+# per particle-step of the SPH part (LAMMPS' Pair + Neigh + Modify: the
+# rate pass, where the damage rate is computed, runs in fix
+# dsph/integrate's pre_force and is timed under Modify) and of the whole
+# step (Loop time).
 # Usage: bench/damage_cost.sh [lmp] (default build/lmp), from the repo root.
 set -euo pipefail
 LMP=${1:-build/lmp}
 cd "$(dirname "$0")"
 LMP=$(cd .. && realpath "$LMP")
+POT=$(realpath ../potentials/koyna.dsph)
+IN=$(realpath in.block_bench)
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+cp "$LMP" "$TMP/lmp"          # a rebuild of build/ during the runs does not change the binary
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-echo "# N=6000 (100 x 60), 2D, 200 steps, artificial stress on; us per particle-step, median of 3"
-echo "# material   pair+neigh   whole step"
-for mat in basalt concrete; do
-  for r in 1 2 3; do
-    "$LMP" -in in.block_bench -screen none -var mat $mat -var steps 200 -nocite -log log.tmp >/dev/null
-    awk '/^Pair  /{p=$3} /^Neigh /{n=$3} /^Loop time/{l=$4} END {printf "%.4f %.4f\n", (p+n)/(6000*200)*1e6, l/(6000*200)*1e6}' log.tmp
-  done > times.tmp
-  printf "  %-10s %-12s %s\n" "$mat" "$(cut -d' ' -f1 times.tmp | median)" "$(cut -d' ' -f2 times.tmp | median)"
+times() {
+  awk '/^Loop time of/{l=$4; s=$9; n=$12} /^Pair  /{p=$5} /^Neigh /{g=$5} /^Modify /{m=$5}
+       END {printf "%.4f %.4f %d\n", (p+g+m)/(n*s)*1e6, l/(n*s)*1e6, n}' "$1"
+}
+echo "# 2D block 100 x 60 (6161 particles), 200 steps, artificial stress on; us per particle-step, median of 3"
+echo "# material   pair+neigh+modify   whole step"
+# interleaved: basalt concrete basalt concrete ...
+for r in 1 2 3; do
+  for mat in basalt concrete; do
+    (cd "$TMP" && ./lmp -in "$IN" -screen none -var mat $mat -var steps 200 \
+       -var pot "$POT" -nocite -log log.tmp >/dev/null)
+    times "$TMP/log.tmp" >> "$TMP/times.$mat"
+  done
 done
-rm -f log.tmp times.tmp
+for mat in basalt concrete; do
+  printf "  %-10s %-19s %s\n" "$mat" "$(cut -d' ' -f1 "$TMP/times.$mat" | median)" "$(cut -d' ' -f2 "$TMP/times.$mat" | median)"
+done
