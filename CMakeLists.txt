@@ -91,7 +91,9 @@ add_library(dsph_styles OBJECT ${DSPH_STYLE_SOURCES})
 target_include_directories(dsph_styles PUBLIC ${CMAKE_SOURCE_DIR}/src/DAMAGE-SPH ${LAMMPS_SOURCE_DIR}/src)
 target_compile_definitions(dsph_styles PUBLIC ${DSPH_LAMMPS_DEFS})
 target_link_libraries(dsph_styles PUBLIC dsph_physics MPI::MPI_CXX)
-target_compile_options(dsph_styles PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# -fno-math-errno: std::sqrt in the pair loops becomes one instruction (the
+# package never reads errno); results are unchanged
+target_compile_options(dsph_styles PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
 
 if(DSPH_BUILD_PLUGIN_2025)
   dsph_lammps_version("${DSPH_LAMMPS2025_SOURCE_DIR}" _v2025 _std2025)
@@ -103,7 +105,7 @@ if(DSPH_BUILD_PLUGIN_2025)
   target_compile_definitions(dsph_styles_2025 PUBLIC LAMMPS_SMALLBIG LAMMPS_GZIP LAMMPS_PNG
                              LAMMPS_JPEG DSPH_LAMMPS_VERSION=${_v2025})
   target_link_libraries(dsph_styles_2025 PUBLIC dsph_physics MPI::MPI_CXX)
-  target_compile_options(dsph_styles_2025 PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  target_compile_options(dsph_styles_2025 PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
   set_target_properties(dsph_styles_2025 PROPERTIES CXX_STANDARD ${_std2025})
   add_library(dsphplugin_2025 MODULE $<TARGET_OBJECTS:dsph_styles_2025>)
   target_link_libraries(dsphplugin_2025 PRIVATE dsph_styles_2025)

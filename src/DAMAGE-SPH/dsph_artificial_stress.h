@@ -7,6 +7,8 @@
 
 #include "dsph_principal.h"
 
+#include <cmath>
+
 namespace DSPH {
 
 // R_ii = -eps sigma_ii / rho^2 for tensile principal sigma_ii, 0 otherwise,
@@ -20,20 +22,29 @@ inline void artificial_stress(const double sigma[6], double rho, double eps, int
     if (sigma[Sym::XX] > 0.0) R[Sym::XX] = c0 * sigma[Sym::XX];
     return;
   }
-  double eval[3], evec[3][3];
   if (dim == 2) {
-    double c, s;
-    principal_2x2(sigma[Sym::XX], sigma[Sym::YY], sigma[Sym::XY], eval[0], eval[1], c, s);
-    evec[0][0] = c;
-    evec[0][1] = s;
-    evec[1][0] = -s;
-    evec[1][1] = c;
-    evec[0][2] = evec[1][2] = evec[2][0] = evec[2][1] = 0.0;
-    evec[2][2] = 1.0;
-    eval[2] = 0.0;    // sigma_zz is ignored in 2D: not tensile, skipped below
-  } else {
-    principal_stress(sigma, eval, evec);
+    // closed form, no eigenvectors: with l1 >= l2 the in-plane principal
+    // values, sum_{l>0} l e e^T is the whole in-plane tensor if l2 > 0, and
+    // l1 (A - l2 I) / (l1 - l2) if only l1 > 0
+    const double xx = sigma[Sym::XX], yy = sigma[Sym::YY], xy = sigma[Sym::XY];
+    const double m = 0.5 * (xx + yy), d = 0.5 * (xx - yy);
+    const double r = std::sqrt(d * d + xy * xy);
+    const double l1 = m + r, l2 = m - r;
+    if (!(l1 > 0.0)) return;
+    if (l2 > 0.0) {
+      R[Sym::XX] = c0 * xx;
+      R[Sym::YY] = c0 * yy;
+      R[Sym::XY] = c0 * xy;
+      return;
+    }
+    const double f = c0 * l1 / (2.0 * r);
+    R[Sym::XX] = f * (r + d);
+    R[Sym::YY] = f * (r - d);
+    R[Sym::XY] = f * xy;
+    return;
   }
+  double eval[3], evec[3][3];
+  principal_stress(sigma, eval, evec);
   for (int k = 0; k < 3; ++k) {
     if (!(eval[k] > 0.0)) continue;
     const double r = c0 * eval[k];
@@ -41,25 +52,28 @@ inline void artificial_stress(const double sigma[6], double rho, double eps, int
     R[Sym::XX] += r * e[0] * e[0];
     R[Sym::YY] += r * e[1] * e[1];
     R[Sym::XY] += r * e[0] * e[1];
-    if (dim == 3) {
-      R[Sym::ZZ] += r * e[2] * e[2];
-      R[Sym::XZ] += r * e[0] * e[2];
-      R[Sym::YZ] += r * e[1] * e[2];
-    }
+    R[Sym::ZZ] += r * e[2] * e[2];
+    R[Sym::XZ] += r * e[0] * e[2];
+    R[Sym::YZ] += r * e[1] * e[2];
   }
 }
 
-// (w / w_dx)^n by repeated squaring: called per pair, so no std::pow.
-// Needs w_dx = W(dx) > 0, i.e. dx inside the kernel support.
-inline double artificial_stress_factor(double w, double w_dx, int n)
+// x^n (n >= 0) by repeated squaring: called per pair, so no std::pow
+inline double int_power(double x, int n)
 {
-  double x = w / w_dx, result = 1.0;
+  double result = 1.0;
   while (n > 0) {
     if (n & 1) result *= x;
     x *= x;
     n >>= 1;
   }
   return result;
+}
+
+// (w / w_dx)^n. Needs w_dx = W(dx) > 0, i.e. dx inside the kernel support.
+inline double artificial_stress_factor(double w, double w_dx, int n)
+{
+  return int_power(w / w_dx, n);
 }
 
 }    // namespace DSPH

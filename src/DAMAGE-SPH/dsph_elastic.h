@@ -48,6 +48,25 @@ inline void deviatoric_stress_rate(const double L[3][3], const double S[6], doub
   }
 }
 
+// The same in plane strain (L and S without z coupling: L_xz = L_zx = L_yz
+// = L_zy = L_zz = 0, S_xz = S_yz = 0): the terms that are zero there are
+// left out, the others are formed as above, so the result is bit for bit
+// that of deviatoric_stress_rate.
+inline void deviatoric_stress_rate_plane(const double L[3][3], const double S[6], double G,
+                                         double dS[6])
+{
+  const double tr3 = (L[0][0] + L[1][1] + 0.0) / 3.0;
+  const double om01 = 0.5 * (L[0][1] - L[1][0]), om10 = 0.5 * (L[1][0] - L[0][1]);
+  const double sxx = S[Sym::XX], syy = S[Sym::YY], sxy = S[Sym::XY];
+  const double g2 = 2.0 * G;
+  dS[Sym::XX] = g2 * (0.5 * (L[0][0] + L[0][0]) - tr3) + (om01 * sxy - sxy * om10);
+  dS[Sym::YY] = g2 * (0.5 * (L[1][1] + L[1][1]) - tr3) + (om10 * sxy - sxy * om01);
+  dS[Sym::ZZ] = g2 * (0.0 - tr3);
+  dS[Sym::XY] = g2 * (0.5 * (L[0][1] + L[1][0])) + (om01 * syy - sxx * om01);
+  dS[Sym::XZ] = 0.0;
+  dS[Sym::YZ] = 0.0;
+}
+
 inline void total_stress(double P, const double S[6], double sigma[6])
 {
   for (int k = 0; k < 6; ++k) sigma[k] = S[k];

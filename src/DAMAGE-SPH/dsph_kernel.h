@@ -82,6 +82,13 @@ template <class Shape> class Kernel {
   double w(double r) const { return norm_w_ * Shape::f(r * inv_h_, dim_); }
   // <= 0; vanishes at r = 0 (smooth peak) and beyond the support.
   double dwdr(double r) const { return norm_dw_ * Shape::dfdq(r * inv_h_, dim_); }
+  // both at once (one q), the same values as w(r) and dwdr(r)
+  void w_and_dwdr(double r, double &w, double &dw) const
+  {
+    const double q = r * inv_h_;
+    w = norm_w_ * Shape::f(q, dim_);
+    dw = norm_dw_ * Shape::dfdq(q, dim_);
+  }
   double cutoff() const { return Shape::support * h_; }
   double h() const { return h_; }
   int dim() const { return dim_; }

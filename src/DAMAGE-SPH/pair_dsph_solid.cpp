@@ -41,13 +41,18 @@ enum { REVERSE_RATES, REVERSE_VISC };
 constexpr int NFORWARD = 8;     // max(v_eval(3) + rho, rho + S(6) + D)
 constexpr int NREVERSE = 19;    // drho, velocity gradient(9), kernel moment(9)
 
-// M += c a (x) g, row major 3x3
+// M += c a (x) g, row major 3x3; in 2D only the xy block (the rest is 0)
+template <int DIM>
 inline void add_outer(double *M, double c, double ax, double ay, double az, double gx, double gy,
                       double gz)
 {
-  M[0] += c * ax * gx; M[1] += c * ax * gy; M[2] += c * ax * gz;
-  M[3] += c * ay * gx; M[4] += c * ay * gy; M[5] += c * ay * gz;
-  M[6] += c * az * gx; M[7] += c * az * gy; M[8] += c * az * gz;
+  M[0] += c * ax * gx; M[1] += c * ax * gy;
+  M[3] += c * ay * gx; M[4] += c * ay * gy;
+  if (DIM == 3) {
+    M[2] += c * ax * gz;
+    M[5] += c * ay * gz;
+    M[6] += c * az * gx; M[7] += c * az * gy; M[8] += c * az * gz;
+  }
 }
 }    // namespace
 
@@ -57,7 +62,8 @@ PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     Pair(lmp), dx(0.0), hfac(1.25), h(0.0), cut_global(0.0),
     kernel_type(DSPH::KernelType::CubicSpline), visc_alpha(1.0), visc_beta(1.0), art_eps(0.3),
     art_n(4), flaws(0), full_list(0), vgrad_correct(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
-    art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), dmg_rate(nullptr), comm_stage(0), reverse_stage(0),
+    art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), dmg_rate(nullptr), xhalf(nullptr), pmass(nullptr),
+    pvol(nullptr), art_active(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0), reverse_stage(0),
     rates_fresh(false)
 {
   single_enable = 0;
@@ -70,12 +76,7 @@ PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
 
 PairDSPHSolid::~PairDSPHSolid()
 {
-  memory->destroy(sig_rho2);
-  memory->destroy(art);
-  memory->destroy(vgrad);
-  memory->destroy(vmoment);
-  memory->destroy(fvisc);
-  memory->destroy(dmg_rate);
+  destroy_work();
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);    // map and elements belong to Pair
@@ -229,6 +230,8 @@ void PairDSPHSolid::coeff(int narg, char **arg)
     }
     materials.push_back(table[found]);
   }
+  mat_cL.clear();
+  for (auto &m : materials) mat_cL.push_back(m.longitudinal_speed());
 }
 
 void PairDSPHSolid::read_materials(const char *file, std::vector<DSPH::Material> &out)
@@ -326,15 +329,32 @@ double PairDSPHSolid::init_one(int i, int j)
   return cut_global;
 }
 
-void PairDSPHSolid::grow_work(int n)
+void PairDSPHSolid::destroy_work()
 {
-  nmax = n;
+  memory->destroy(xhalf);
+  memory->destroy(pmass);
+  memory->destroy(pvol);
+  memory->destroy(art_active);
+  memory->destroy(pmat);
+  memory->destroy(pcL);
   memory->destroy(sig_rho2);
   memory->destroy(art);
   memory->destroy(vgrad);
   memory->destroy(vmoment);
   memory->destroy(fvisc);
   memory->destroy(dmg_rate);
+}
+
+void PairDSPHSolid::grow_work(int n)
+{
+  nmax = n;
+  destroy_work();
+  memory->create(pmat, nmax, "pair:pmat");
+  memory->create(pcL, nmax, "pair:pcL");
+  memory->create(xhalf, nmax, 3, "pair:xhalf");
+  memory->create(pmass, nmax, "pair:pmass");
+  memory->create(pvol, nmax, "pair:pvol");
+  memory->create(art_active, nmax, "pair:art_active");
   memory->create(vmoment, nmax, 9, "pair:vmoment");
   memory->create(fvisc, nmax, 3, "pair:fvisc");
   memory->create(dmg_rate, nmax, "pair:dmg_rate");
@@ -355,10 +375,14 @@ void PairDSPHSolid::particle_stresses(int nall)
   int *type = atom->type;
   double *rhoe = state.scalar(RHO), *De = state.scalar(DAMAGE);
   double **Se = state.tensor(STRESS);
+  double *rmass = atom->rmass, *mass = atom->mass;
   const int dim = domain->dimension;
   for (int i = 0; i < nall; ++i) {
     const int im = map[type[i]];
+    pmat[i] = im;
     if (im < 0) continue;
+    pmass[i] = rmass ? rmass[i] : mass[type[i]];
+    pcL[i] = mat_cL[im];
     const DSPH::Material &mat = materials[im];
     const double P = DSPH::pressure_linear(rhoe[i], mat.rho0, mat.K);
     double sig[6];
@@ -366,7 +390,13 @@ void PairDSPHSolid::particle_stresses(int nall)
     if (De[i] > 0.0) DSPH::scale_tensile_principal(sig, 1.0 - De[i], sig);
     const double inv_rho2 = 1.0 / (rhoe[i] * rhoe[i]);
     for (int k = 0; k < 6; ++k) sig_rho2[i][k] = sig[k] * inv_rho2;
-    if (art_eps > 0.0) DSPH::artificial_stress(sig, rhoe[i], art_eps, dim, art[i]);
+    if (art_eps > 0.0) {
+      DSPH::artificial_stress(sig, rhoe[i], art_eps, dim, art[i]);
+      // a particle without tension has R = 0: its pairs skip the term
+      bool any = false;
+      for (int k = 0; k < 6; ++k) any = any || art[i][k] != 0.0;
+      art_active[i] = any ? 1 : 0;
+    }
   }
 }
 
@@ -405,6 +435,7 @@ void PairDSPHSolid::particle_rates()
   int *type = atom->type;
   double **S = state.tensor(STRESS), **dS = state.tensor(DSTRESS);
   const double hdt = 0.5 * update->dt;
+  const bool plane = domain->dimension == 2;
   for (int i = 0; i < atom->nlocal; ++i) {
     const int im = map[type[i]];
     if (im < 0) continue;
@@ -413,9 +444,15 @@ void PairDSPHSolid::particle_rates()
     const double(*L)[3] = reinterpret_cast<const double(*)[3]>(vgrad[i]);
     // midpoint rule: the rotation terms of a forward-Euler step would grow |S|
     double mid[6];
-    DSPH::deviatoric_stress_rate(L, S[i], G, dS[i]);
-    for (int k = 0; k < 6; ++k) mid[k] = S[i][k] + hdt * dS[i][k];
-    DSPH::deviatoric_stress_rate(L, mid, G, dS[i]);
+    if (plane) {
+      DSPH::deviatoric_stress_rate_plane(L, S[i], G, dS[i]);
+      for (int k = 0; k < 6; ++k) mid[k] = S[i][k] + hdt * dS[i][k];
+      DSPH::deviatoric_stress_rate_plane(L, mid, G, dS[i]);
+    } else {
+      DSPH::deviatoric_stress_rate(L, S[i], G, dS[i]);
+      for (int k = 0; k < 6; ++k) mid[k] = S[i][k] + hdt * dS[i][k];
+      DSPH::deviatoric_stress_rate(L, mid, G, dS[i]);
+    }
   }
 }
 
@@ -473,23 +510,42 @@ void PairDSPHSolid::rate_pass()
 
 template <class Shape> void PairDSPHSolid::rates_for()
 {
-  const bool newton = force->newton_pair;
   comm_stage = COMM_VEL_RHO;
   DSPHCompat::forward_comm(comm, this);
+  // per particle once, not per pair: mass, volume m/rho and the half-step
+  // position x - dt/2 v_eval (the gradients belong there, see eval_rates)
   const int nall = atom->nlocal + atom->nghost;
-  double *drho = state.scalar(DRHO);
+  double *drho = state.scalar(DRHO), *rho = state.scalar(RHO);
+  double **ve = state.tensor(V_EVAL), **x = atom->x;
+  double *rmass = atom->rmass, *mass = atom->mass;
+  int *type = atom->type;
+  const double hdt = 0.5 * update->dt;
   for (int i = 0; i < nall; ++i) {
     drho[i] = 0.0;
     for (int k = 0; k < 9; ++k) vgrad[i][k] = vmoment[i][k] = 0.0;
+    pmat[i] = map[type[i]];
+    if (pmat[i] < 0) continue;
+    pmass[i] = rmass ? rmass[i] : mass[type[i]];
+    pvol[i] = pmass[i] / rho[i];
+    for (int k = 0; k < 3; ++k) xhalf[i][k] = x[i][k] - hdt * ve[i][k];
   }
+  if (domain->dimension == 2)
+    rates_dim<Shape, 2>();
+  else
+    rates_dim<Shape, 3>();
+}
+
+template <class Shape, int DIM> void PairDSPHSolid::rates_dim()
+{
+  const bool newton = force->newton_pair;
   if (full_list) {
-    if (vgrad_correct) eval_rates<Shape, 0, 1, 1>(); else eval_rates<Shape, 0, 1, 0>();
+    if (vgrad_correct) eval_rates<Shape, DIM, 0, 1, 1>(); else eval_rates<Shape, DIM, 0, 1, 0>();
   } else if (newton) {
-    if (vgrad_correct) eval_rates<Shape, 1, 0, 1>(); else eval_rates<Shape, 1, 0, 0>();
+    if (vgrad_correct) eval_rates<Shape, DIM, 1, 0, 1>(); else eval_rates<Shape, DIM, 1, 0, 0>();
     reverse_stage = REVERSE_RATES;
     DSPHCompat::reverse_comm(comm, this);
   } else {
-    if (vgrad_correct) eval_rates<Shape, 0, 0, 1>(); else eval_rates<Shape, 0, 0, 0>();
+    if (vgrad_correct) eval_rates<Shape, DIM, 0, 0, 1>(); else eval_rates<Shape, DIM, 0, 0, 0>();
   }
 }
 
@@ -544,27 +600,34 @@ void PairDSPHSolid::compute(int eflag, int vflag)
 
 template <class Shape> void PairDSPHSolid::forces_of_state()
 {
-  const bool newton = force->newton_pair;
   comm_stage = COMM_STATE;
   DSPHCompat::forward_comm(comm, this);
   particle_stresses(atom->nlocal + atom->nghost);
 
   const bool visc = (visc_alpha > 0.0 || visc_beta > 0.0);
-  const bool artflag = art_eps > 0.0;
   if (visc) {
     const int nall = atom->nlocal + atom->nghost;
     for (int i = 0; i < nall; ++i) fvisc[i][0] = fvisc[i][1] = fvisc[i][2] = 0.0;
   }
-  if (full_list)
-    forces_for<Shape, 0, 1>(visc, artflag);
-  else if (newton)
-    forces_for<Shape, 1, 0>(visc, artflag);
+  if (domain->dimension == 2)
+    forces_dim<Shape, 2>(visc);
   else
-    forces_for<Shape, 0, 0>(visc, artflag);
-  if (visc && newton && !full_list) {
+    forces_dim<Shape, 3>(visc);
+  if (visc && force->newton_pair && !full_list) {
     reverse_stage = REVERSE_VISC;
     DSPHCompat::reverse_comm(comm, this);
   }
+}
+
+template <class Shape, int DIM> void PairDSPHSolid::forces_dim(bool visc)
+{
+  const bool artflag = art_eps > 0.0;
+  if (full_list)
+    forces_for<Shape, DIM, 0, 1>(visc, artflag);
+  else if (force->newton_pair)
+    forces_for<Shape, DIM, 1, 0>(visc, artflag);
+  else
+    forces_for<Shape, DIM, 0, 0>(visc, artflag);
 }
 
 double PairDSPHSolid::viscous_power(double **v) const
@@ -577,12 +640,13 @@ double PairDSPHSolid::viscous_power(double **v) const
   return p;
 }
 
-template <class Shape, int NEWTON, int FULL> void PairDSPHSolid::forces_for(bool visc, bool artflag)
+template <class Shape, int DIM, int NEWTON, int FULL>
+void PairDSPHSolid::forces_for(bool visc, bool artflag)
 {
   if (visc) {
-    if (artflag) eval_forces<Shape, NEWTON, FULL, 1, 1>(); else eval_forces<Shape, NEWTON, FULL, 1, 0>();
+    if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0>();
   } else {
-    if (artflag) eval_forces<Shape, NEWTON, FULL, 0, 1>(); else eval_forces<Shape, NEWTON, FULL, 0, 0>();
+    if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0>();
   }
 }
 
@@ -590,56 +654,56 @@ template <class Shape, int NEWTON, int FULL> void PairDSPHSolid::forces_for(bool
    pass 1: density rate and velocity gradient at the half-step velocity
 ------------------------------------------------------------------------- */
 
-template <class Shape, int NEWTON, int FULL, int CORR> void PairDSPHSolid::eval_rates()
+// In 2D every z component (dz, v_z, the z gradient, S_xz, S_yz) is exactly
+// zero: DIM = 2 skips them, which changes no result, and the loops do half
+// the arithmetic.
+template <class Shape, int DIM, int NEWTON, int FULL, int CORR> void PairDSPHSolid::eval_rates()
 {
-  double **x = atom->x;
-  int *type = atom->type;
-  double *rmass = atom->rmass, *mass = atom->mass;
   const int nlocal = atom->nlocal;
-  double *rho = state.scalar(RHO), *drho = state.scalar(DRHO);
+  double *drho = state.scalar(DRHO);
   double **ve = state.tensor(V_EVAL);
-  const DSPH::Kernel<Shape> kernel(domain->dimension, h);
+  const DSPH::Kernel<Shape> kernel(DIM, h);
   const double cutsq_global = cut_global * cut_global;
-  // the half-step velocity belongs to the half-step positions x - dt/2 v:
-  // gradients taken there keep a rigid rotation free of strain rate
-  const double hdt = 0.5 * update->dt;
 
   const int inum = list->inum;
   int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
-    if (map[type[i]] < 0) continue;
-    const double vxi = ve[i][0], vyi = ve[i][1], vzi = ve[i][2];
-    const double xi = x[i][0] - hdt * vxi, yi = x[i][1] - hdt * vyi, zi = x[i][2] - hdt * vzi;
-    const double mi = rmass ? rmass[i] : mass[type[i]];
-    const double ci = -mi / rho[i];
+    if (pmat[i] < 0) continue;
+    // the half-step velocity belongs to the half-step positions x - dt/2 v:
+    // gradients taken there keep a rigid rotation free of strain rate
+    const double vxi = ve[i][0], vyi = ve[i][1], vzi = (DIM == 3) ? ve[i][2] : 0.0;
+    const double xi = xhalf[i][0], yi = xhalf[i][1], zi = (DIM == 3) ? xhalf[i][2] : 0.0;
+    const double mi = pmass[i];
+    const double ci = -pvol[i];
     double drho_i = 0.0;
     double *Li = vgrad[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (map[type[j]] < 0) continue;
-      const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1], dvz = vzi - ve[j][2];
-      const double dxij = xi - (x[j][0] - hdt * ve[j][0]), dyij = yi - (x[j][1] - hdt * ve[j][1]),
-                   dzij = zi - (x[j][2] - hdt * ve[j][2]);
-      const double rsq = dxij * dxij + dyij * dyij + dzij * dzij;
+      if (pmat[j] < 0) continue;
+      const double dxij = xi - xhalf[j][0], dyij = yi - xhalf[j][1];
+      const double dzij = (DIM == 3) ? zi - xhalf[j][2] : 0.0;
+      const double rsq = dxij * dxij + dyij * dyij + ((DIM == 3) ? dzij * dzij : 0.0);
       if (rsq >= cutsq_global || rsq == 0.0) continue;
+      const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
+      const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
       const double r = std::sqrt(rsq);
       const double dwr = kernel.dwdr(r) / r;
       const double gx = dwr * dxij, gy = dwr * dyij, gz = dwr * dzij;    // grad_i W_ij
-      const double dvg = dvx * gx + dvy * gy + dvz * gz;
-      const double mj = rmass ? rmass[j] : mass[type[j]];
+      const double dvg = dvx * gx + dvy * gy + ((DIM == 3) ? dvz * gz : 0.0);
+      const double mj = pmass[j];
       // L_i -= m_j/rho_j dv (x) grad_i W ; L_j gets the same with m_i/rho_i
-      const double cj = -mj / rho[j];
+      const double cj = -pvol[j];
       drho_i += mj * dvg;
-      add_outer(Li, cj, dvx, dvy, dvz, gx, gy, gz);
+      add_outer<DIM>(Li, cj, dvx, dvy, dvz, gx, gy, gz);
       // B_i += V_j (x_j - x_i) (x) grad_i W; the same form for j
-      if (CORR) add_outer(vmoment[i], cj, dxij, dyij, dzij, gx, gy, gz);
+      if (CORR) add_outer<DIM>(vmoment[i], cj, dxij, dyij, dzij, gx, gy, gz);
       if (!FULL && (NEWTON || j < nlocal)) {
         drho[j] += mi * dvg;
-        add_outer(vgrad[j], ci, dvx, dvy, dvz, gx, gy, gz);
-        if (CORR) add_outer(vmoment[j], ci, dxij, dyij, dzij, gx, gy, gz);
+        add_outer<DIM>(vgrad[j], ci, dvx, dvy, dvz, gx, gy, gz);
+        if (CORR) add_outer<DIM>(vmoment[j], ci, dxij, dyij, dzij, gx, gy, gz);
       }
     }
     drho[i] += drho_i;
@@ -652,94 +716,121 @@ template <class Shape, int NEWTON, int FULL, int CORR> void PairDSPHSolid::eval_
    pass 2: stress divergence, artificial viscosity and artificial stress
 ------------------------------------------------------------------------- */
 
-template <class Shape, int NEWTON, int FULL, int VISC, int ART> void PairDSPHSolid::eval_forces()
+template <class Shape, int DIM, int NEWTON, int FULL, int VISC, int ART>
+void PairDSPHSolid::eval_forces()
 {
   double **x = atom->x, **f = atom->f;
-  int *type = atom->type;
-  double *rmass = atom->rmass, *mass = atom->mass;
   const int nlocal = atom->nlocal;
   double *rho = state.scalar(RHO);
   double **ve = state.tensor(V_EVAL);
 
-  const DSPH::Kernel<Shape> kernel(domain->dimension, h);
+  const DSPH::Kernel<Shape> kernel(DIM, h);
   const double cutsq_global = cut_global * cut_global;
-  const double w_dx = kernel.w(dx);
-  std::vector<double> cL(materials.size());
-  for (size_t k = 0; k < materials.size(); ++k) cL[k] = materials[k].longitudinal_speed();
+  const double inv_w_dx = 1.0 / kernel.w(dx);
+  const int artn = art_n;
+  const bool tally = vflag_either;
 
   const int inum = list->inum;
   int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
 
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
-    const int im = map[type[i]];
-    if (im < 0) continue;
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = ve[i][0], vyi = ve[i][1], vzi = ve[i][2];
-    const double mi = rmass ? rmass[i] : mass[type[i]];
+    if (pmat[i] < 0) continue;
+    const double cLi = pcL[i];
+    const double xi = x[i][0], yi = x[i][1], zi = (DIM == 3) ? x[i][2] : 0.0;
+    const double vxi = ve[i][0], vyi = ve[i][1], vzi = (DIM == 3) ? ve[i][2] : 0.0;
+    const double mi = pmass[i];
     const double rhoi = rho[i];
     const double *si = sig_rho2[i];
     const double *ri = art[i];
+    const int arti = ART ? art_active[i] : 0;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      const int jm = map[type[j]];
-      if (jm < 0) continue;
-      const double dxij = xi - x[j][0], dyij = yi - x[j][1], dzij = zi - x[j][2];
-      const double rsq = dxij * dxij + dyij * dyij + dzij * dzij;
+      if (pmat[j] < 0) continue;
+      const double dxij = xi - x[j][0], dyij = yi - x[j][1];
+      const double dzij = (DIM == 3) ? zi - x[j][2] : 0.0;
+      const double rsq = dxij * dxij + dyij * dyij + ((DIM == 3) ? dzij * dzij : 0.0);
       if (rsq >= cutsq_global || rsq == 0.0) continue;
       const double r = std::sqrt(rsq);
-      const double dwr = kernel.dwdr(r) / r;
+      double w = 0.0, dwdr;
+      const bool art_pair = ART && (arti || art_active[j]);
+      if (art_pair)
+        kernel.w_and_dwdr(r, w, dwdr);
+      else
+        dwdr = kernel.dwdr(r);
+      const double dwr = dwdr / r;
       const double gx = dwr * dxij, gy = dwr * dyij, gz = dwr * dzij;    // grad_i W_ij
-      const double mj = rmass ? rmass[j] : mass[type[j]];
+      const double mj = pmass[j];
       const bool jown = !FULL && (NEWTON || j < nlocal);
 
+      // T = sigma_i/rho_i^2 + sigma_j/rho_j^2 (- Pi) (+ f^n (R_i + R_j)),
+      // Voigt order xx yy zz xy xz yz; in 2D only xx, yy, xy act
       const double *sj = sig_rho2[j];
-      double t[6];
-      for (int k = 0; k < 6; ++k) t[k] = si[k] + sj[k];
+      double txx = si[0] + sj[0], tyy = si[1] + sj[1], txy = si[3] + sj[3];
+      double tzz = 0.0, txz = 0.0, tyz = 0.0;
+      if (DIM == 3) {
+        tzz = si[2] + sj[2];
+        txz = si[4] + sj[4];
+        tyz = si[5] + sj[5];
+      }
       if (VISC) {
-        const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1], dvz = vzi - ve[j][2];
-        const double vdotr = dvx * dxij + dvy * dyij + dvz * dzij;
+        const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
+        const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
+        const double vdotr = dvx * dxij + dvy * dyij + ((DIM == 3) ? dvz * dzij : 0.0);
         if (vdotr < 0.0) {
-          const double pi = DSPH::monaghan_viscosity(vdotr, rsq, h, 0.5 * (cL[im] + cL[jm]),
+          const double pi = DSPH::monaghan_viscosity(vdotr, rsq, h, 0.5 * (cLi + pcL[j]),
                                                      0.5 * (rhoi + rho[j]), visc_alpha, visc_beta);
-          t[0] -= pi;
-          t[1] -= pi;
-          t[2] -= pi;
+          txx -= pi;
+          tyy -= pi;
+          if (DIM == 3) tzz -= pi;
           // kept apart so the integrator can book the work it does
           const double c = -mi * mj * pi;
           fvisc[i][0] += c * gx;
           fvisc[i][1] += c * gy;
-          fvisc[i][2] += c * gz;
+          if (DIM == 3) fvisc[i][2] += c * gz;
           if (jown) {
             fvisc[j][0] -= c * gx;
             fvisc[j][1] -= c * gy;
-            fvisc[j][2] -= c * gz;
+            if (DIM == 3) fvisc[j][2] -= c * gz;
           }
         }
       }
-      if (ART) {
-        const double fn = DSPH::artificial_stress_factor(kernel.w(r), w_dx, art_n);
+      if (art_pair) {
+        const double fn = DSPH::int_power(w * inv_w_dx, artn);
         const double *rj = art[j];
-        for (int k = 0; k < 6; ++k) t[k] += (ri[k] + rj[k]) * fn;
+        txx += (ri[0] + rj[0]) * fn;
+        tyy += (ri[1] + rj[1]) * fn;
+        txy += (ri[3] + rj[3]) * fn;
+        if (DIM == 3) {
+          tzz += (ri[2] + rj[2]) * fn;
+          txz += (ri[4] + rj[4]) * fn;
+          tyz += (ri[5] + rj[5]) * fn;
+        }
       }
       const double mm = mi * mj;
-      // F_i = m_i m_j (T . grad_i W), T in Voigt order xx yy zz xy xz yz
-      const double fx = mm * (t[0] * gx + t[3] * gy + t[4] * gz);
-      const double fy = mm * (t[3] * gx + t[1] * gy + t[5] * gz);
-      const double fz = mm * (t[4] * gx + t[5] * gy + t[2] * gz);
+      // F_i = m_i m_j (T . grad_i W)
+      double fx, fy, fz = 0.0;
+      if (DIM == 3) {
+        fx = mm * (txx * gx + txy * gy + txz * gz);
+        fy = mm * (txy * gx + tyy * gy + tyz * gz);
+        fz = mm * (txz * gx + tyz * gy + tzz * gz);
+      } else {
+        fx = mm * (txx * gx + txy * gy);
+        fy = mm * (txy * gx + tyy * gy);
+      }
       fxi += fx;
       fyi += fy;
-      fzi += fz;
+      if (DIM == 3) fzi += fz;
       if (jown) {
         f[j][0] -= fx;
         f[j][1] -= fy;
-        f[j][2] -= fz;
+        if (DIM == 3) f[j][2] -= fz;
       }
-      if (vflag_either) {
+      if (tally) {
         if (FULL)
           ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dxij, dyij, dzij);
         else
@@ -748,7 +839,7 @@ template <class Shape, int NEWTON, int FULL, int VISC, int ART> void PairDSPHSol
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
-    f[i][2] += fzi;
+    if (DIM == 3) f[i][2] += fzi;
   }
 }
 
@@ -839,5 +930,7 @@ void PairDSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairDSPHSolid::memory_usage()
 {
-  return (double) nmax * 25 * sizeof(double);
+  // sig_rho2, art (6 each), vgrad, vmoment (9 each), fvisc, xhalf (3 each),
+  // dmg_rate, pmass, pvol, pcL; art_active, pmat
+  return (double) nmax * (41 * sizeof(double) + 2 * sizeof(int));
 }

@@ -81,18 +81,29 @@ class PairDSPHSolid : public Pair {
   double **vmoment;     // kernel moment sum V_j (x_j - x_i) (x) grad_i W, row major 3x3
   double **fvisc;       // artificial-viscosity part of the force
   double *dmg_rate;     // d(D^1/3)/dt of the advanced state
+  // per particle once per pass instead of per pair
+  double **xhalf;       // half-step position x - dt/2 v_eval (rate pass)
+  double *pmass;        // mass
+  double *pvol;         // m / rho (rate pass)
+  int *art_active;      // artificial stress R != 0 (under tension)
+  int *pmat;            // material index (map of the type), -1 for none
+  double *pcL;          // longitudinal sound speed of the material
+  std::vector<double> mat_cL;    // per material
   int comm_stage;       // which fields pack_forward_comm sends
   int reverse_stage;    // which fields pack_reverse_comm sends
   bool rates_fresh;     // the rate pass of this step has sent v_eval to the ghosts
 
   void allocate();
   void grow_work(int);
+  void destroy_work();
   void read_materials(const char *file, std::vector<DSPH::Material> &out);
-  template <class Shape, int NEWTON, int FULL, int CORR> void eval_rates();
-  template <class Shape, int NEWTON, int FULL, int VISC, int ART> void eval_forces();
+  template <class Shape, int DIM, int NEWTON, int FULL, int CORR> void eval_rates();
+  template <class Shape, int DIM, int NEWTON, int FULL, int VISC, int ART> void eval_forces();
   template <class Shape> void rates_for();
   template <class Shape> void forces_of_state();
-  template <class Shape, int NEWTON, int FULL> void forces_for(bool visc, bool artflag);
+  template <class Shape, int DIM> void rates_dim();
+  template <class Shape, int DIM> void forces_dim(bool visc);
+  template <class Shape, int DIM, int NEWTON, int FULL> void forces_for(bool visc, bool artflag);
   void particle_stresses(int nall);
   void particle_rates();
   void correct_gradient(double *L, double *B) const;

@@ -11,10 +11,15 @@ viscous and fracture dissipation (f_int[2], [4], [5]); the ground work
 On the same rank count everything must be bit-identical (the neighbour
 lists are rebuilt every step and atoms are not sorted, so the summation
 order is the same). Across rank counts the pair sums are added in another
-order: measured largest difference 1.9e-15 of each column's largest
-magnitude for the atoms (D), 1.4e-15 relative for the accumulators, 2.4e-19
-of a column's largest PSD in the spectrum file (a last printed digit of a
-small entry); checked at 2e-14, 2e-14 and 1e-17. Before the fixes this test
+order. The Grady-Kipp rate switches on discontinuously where the strain
+crosses a particle's flaw threshold, so a last-bit difference can switch a
+particle a step earlier and grow: the atoms differ by up to 1.1e-12 of a
+column's largest magnitude (vy; 1.9e-15 with another realisation of the
+round-off, and the uninterrupted runs on 1 and 2 ranks differ by 8e-13 in
+one build, 8e-16 in the next), the accumulators by 3.2e-14 relative, the
+spectrum file by 7.7e-20 of a column's largest PSD; checked at 1e-10,
+1e-12 and 1e-17, far below what a state lost in the restart would do
+(O(1) in the damaged particles). Before the fixes this test
 caught, the spectrum record started anew after read_restart, the time
 started at 0, and on 2 ranks the accumulators differed in the last bits
 (the totals went to rank 0; now each rank's partial sums are restored)."""
@@ -28,7 +33,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 inp = os.path.join(here, "in.restart_full")
 pot = os.path.join(SOURCE_DIR, "potentials")
 NSTEPS = 400
-ATOM_TOL, ACC_TOL, SPEC_TOL = 2e-14, 2e-14, 1e-17
+ATOM_TOL, ACC_TOL, SPEC_TOL = 1e-10, 1e-12, 1e-17
 
 
 def lmp(mode, np, rfile=None):

@@ -187,3 +187,19 @@ TEST(Elastic, VonMises)
     EXPECT_NEAR(von_mises(shear), std::sqrt(3.0) * tau, 1e-14);
   }
 }
+
+// The plane-strain specialisation gives the general rate exactly (==, not
+// near) for any in-plane velocity gradient and plane stress state, so 2D
+// runs are unchanged by it.
+TEST(Elastic, PlaneStrainRateEqualsGeneral)
+{
+  std::srand(7);
+  for (int t = 0; t < 1000; ++t) {
+    const double L[3][3] = {{urand(), urand(), 0.0}, {urand(), urand(), 0.0}, {0.0, 0.0, 0.0}};
+    const double S[6] = {1e6 * urand(), 1e6 * urand(), 1e6 * urand(), 1e6 * urand(), 0.0, 0.0};
+    double a[6], b[6];
+    deviatoric_stress_rate(L, S, 8.1e9, a);
+    deviatoric_stress_rate_plane(L, S, 8.1e9, b);
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(a[k], b[k]) << "component " << k << " trial " << t;
+  }
+}
