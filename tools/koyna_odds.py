@@ -43,7 +43,7 @@ ROOT = os.path.dirname(HERE)
 D_INTACT = 0.99
 NEIGH_DX = 1.2
 EDGE_ROWS = 3
-METRICS = ("first_damage_t", "dfrac_044", "dfrac_end")
+METRICS = ("first_damage_t", "dfrac_044", "dfrac_end", "detach_t")
 
 # two-sided 95 % Student t quantiles, df = 1 .. 30
 T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
@@ -116,26 +116,40 @@ def run_dir(outdir, seed):
 
 def measure_run(d, dx):
     """The metrics of one finished run in folder d (tag 'k')."""
-    cwd = os.getcwd()
-    os.chdir(d)
-    try:
-        m = koyna_metrics.measure("k")
-        frames = list(koyna_metrics.read_dump("k.dump"))
-    finally:
-        os.chdir(cwd)
+    # a path prefix, not a chdir: several runs are measured at once in threads
+    m = koyna_metrics.measure(os.path.join(d, "k"))
+    frames = list(koyna_metrics.read_dump(os.path.join(d, "k.dump")))
     first, last = frames[0][1], frames[-1][1]
     dam = first["type"] == 1
     if not np.array_equal(first["id"], last["id"]):
         raise RuntimeError("{}: first and last frame have other atoms".format(d))
     m["detached"] = bool(detached(first["x"][dam], first["y"][dam], last["d_dsph_damage"][dam], dx))
+    # when: the first frame that is detached (frames and series rows share
+    # the cadence, and damage never heals, so a bisection would do; all are cheap)
+    t = koyna_metrics.read_series(os.path.join(d, "k_series.dat"))["t"]
+    m["detach_t"] = float("nan")
+    if m["detached"]:
+        for k, (_, fr) in enumerate(frames):
+            if detached(first["x"][dam], first["y"][dam], fr["d_dsph_damage"][dam], dx):
+                m["detach_t"] = float(t[k])
+                break
     return {k: m[k] for k in METRICS + ("detached", "t_end", "first_damage_site")}
 
 
 def one_run(args, seed):
     d = run_dir(args.outdir, seed)
     res = os.path.join(d, "result.json")
-    if os.path.exists(res):
+    if os.path.exists(res) and not args.remeasure:
         return seed, "kept"
+    if os.path.exists(res):
+        with open(res) as f:
+            v = json.load(f).get("vars", {})
+        m = measure_run(d, float(v.get("dx", 1.0)))
+        m.update({"seed": seed, "vars": v})
+        with open(res + ".new", "w") as f:
+            json.dump(m, f, indent=1)
+        os.replace(res + ".new", res)
+        return seed, "measured again"
     os.makedirs(d, exist_ok=True)
     inp = os.path.abspath(args.input)
     v = {"flaws": seed, "tag": "k", "img_every": 0,
@@ -153,6 +167,7 @@ def one_run(args, seed):
         return seed, "failed ({}): {}".format(p.returncode, p.stdout[-400:])
     m = measure_run(d, float(v.get("dx", 1.0)))
     m["seed"] = seed
+    m["vars"] = {k: val for k, val in v.items() if k not in ("pot", "record")}
     with open(res + ".new", "w") as f:
         json.dump(m, f, indent=1)
     os.replace(res + ".new", res)
@@ -191,7 +206,7 @@ def collect(outdir):
 def statistics(runs, det=None):
     out = {"seeds": [r["seed"] for r in runs]}
     for k in METRICS:
-        out[k] = mean_ci([r[k] for r in runs])
+        out[k] = mean_ci([r.get(k, float("nan")) for r in runs])
     kdet = sum(1 for r in runs if r["detached"])
     out["detached"] = {"n": len(runs), "count": kdet, "p": kdet / len(runs) if runs else float("nan"),
                        "ci": wilson(kdet, len(runs))}
@@ -201,18 +216,22 @@ def statistics(runs, det=None):
         if 2 <= n <= len(runs):
             row = {"n": n}
             for k in METRICS:
-                s = mean_ci([r[k] for r in runs[:n]])
+                s = mean_ci([r.get(k, float("nan")) for r in runs[:n]])
                 row[k] = (s["ci"][1] - s["ci"][0]) / 2 if s["n"] > 1 else float("nan")
             kd = sum(1 for r in runs[:n] if r["detached"])
             w = wilson(kd, n)
             row["detached"] = (w[1] - w[0]) / 2
             out["narrowing"].append(row)
     if det is not None:
-        out["deterministic"] = {k: det[k] for k in METRICS + ("detached",)}
-        # share of the seeds below the deterministic value
-        out["deterministic_percentile"] = {
-            k: float(np.mean([r[k] < det[k] for r in runs])) if runs else float("nan")
-            for k in METRICS}
+        out["deterministic"] = {k: det.get(k, float("nan")) for k in METRICS + ("detached",)}
+        # share of the seeds (with a value) below the deterministic value
+        out["deterministic_percentile"] = {}
+        for k in METRICS:
+            v = [r.get(k, float("nan")) for r in runs]
+            v = [x for x in v if np.isfinite(x)]
+            dk = det.get(k, float("nan"))
+            out["deterministic_percentile"][k] = (float(np.mean([x < dk for x in v]))
+                                                  if v and np.isfinite(dk) else float("nan"))
     return out
 
 
@@ -221,26 +240,30 @@ def plot(stats, runs, det, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     labels = {"first_damage_t": "first damage time [s]", "dfrac_044": "damage fraction at 0.44 s",
-              "dfrac_end": "damage fraction at the end"}
-    fig, axs = plt.subplots(2, 2, figsize=(10, 7.5))
+              "dfrac_end": "damage fraction at the end", "detach_t": "crest detachment time [s]"}
+    fig, axs = plt.subplots(2, 3, figsize=(14, 7.5))
     for ax, k in zip(axs.flat, METRICS):
-        v = [r[k] for r in runs if np.isfinite(r[k])]
+        v = [r.get(k, float("nan")) for r in runs]
+        v = [x for x in v if np.isfinite(x)]
         ax.hist(v, bins=max(5, min(20, len(v) // 2)), color="0.6", edgecolor="k")
         s = stats[k]
         if s["n"] > 1:
             ax.axvspan(s["ci"][0], s["ci"][1], color="tab:blue", alpha=0.25,
                        label="95 % CI of the mean")
             ax.axvline(s["mean"], color="tab:blue", label="mean {:.3g}".format(s["mean"]))
-        if det is not None and np.isfinite(det[k]):
-            ax.axvline(det[k], color="tab:red", ls="--",
-                       label="deterministic eps_min: {:.3g}".format(det[k]))
+        dk = det.get(k, float("nan")) if det is not None else float("nan")
+        if np.isfinite(dk):
+            ax.axvline(dk, color="tab:red", ls="--", label="deterministic eps_min: {:.3g}".format(dk))
         ax.set_xlabel(labels[k])
         ax.set_ylabel("seeds")
         ax.legend(fontsize=8)
-    ax = axs.flat[3]
+    axs.flat[5].axis("off")
+    ax = axs.flat[4]
     rows = stats["narrowing"]
     n = [r["n"] for r in rows]
-    for k, c in zip(METRICS, ("tab:blue", "tab:orange", "tab:green")):
+    for k, c in zip(METRICS, ("tab:blue", "tab:orange", "tab:green", "tab:purple")):
+        if stats[k]["n"] < 2:
+            continue
         m = abs(stats[k]["mean"]) or 1.0
         ax.loglog(n, [r[k] / m for r in rows], "o-", color=c, label=labels[k])
     ax.loglog(n, [r["detached"] for r in rows], "s-", color="tab:red",
@@ -271,6 +294,8 @@ def main():
     r.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
     r.add_argument("--input", default=os.path.join(ROOT, "examples", "koyna", "koyna.in"))
     r.add_argument("--var", nargs=2, action="append", metavar=("NAME", "VALUE"))
+    r.add_argument("--remeasure", action="store_true",
+                   help="measure the finished runs again from their files (no LAMMPS run)")
     p = sub.add_parser("report")
     p.add_argument("--outdir", required=True)
     p.add_argument("--json")
