@@ -10,6 +10,7 @@
 #include "dsph_args.h"
 #include "dsph_artificial_stress.h"
 #include "dsph_compat.h"
+#include "dsph_correction.h"
 #include "dsph_damage.h"
 #include "dsph_elastic.h"
 #include "dsph_fracture_energy.h"
@@ -25,7 +26,9 @@
 #include "tokenizer.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 
@@ -34,11 +37,13 @@ using namespace DSPHState;
 
 namespace {
 // forward communication: before pass 1 the ghosts need v_eval and rho, before
-// pass 2 the advanced rho, S and D
-enum { COMM_VEL_RHO, COMM_STATE };
-// reverse communication: pass-1 rates, or the viscous forces of pass 2
-enum { REVERSE_RATES, REVERSE_VISC };
-constexpr int NFORWARD = 8;     // max(v_eval(3) + rho, rho + S(6) + D)
+// pass 2 the advanced rho, S and D, and with formulation corrected then also
+// the correction B^-T (4 values in 2D, 9 in 3D)
+enum { COMM_VEL_RHO, COMM_STATE, COMM_BCORR };
+// reverse communication: pass-1 rates, the viscous forces of pass 2, or the
+// kernel moment of the force positions (formulation corrected)
+enum { REVERSE_RATES, REVERSE_VISC, REVERSE_MOMENT };
+constexpr int NFORWARD = 9;     // max(v_eval(3) + rho, rho + S(6) + D, B^-T(9))
 constexpr int NREVERSE = 19;    // drho, velocity gradient(9), kernel moment(9)
 
 // M += c a (x) g, row major 3x3; in 2D only the xy block (the rest is 0)
@@ -61,8 +66,10 @@ inline void add_outer(double *M, double c, double ax, double ay, double az, doub
 PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     Pair(lmp), dx(0.0), hfac(1.25), h(0.0), cut_global(0.0),
     kernel_type(DSPH::KernelType::CubicSpline), visc_alpha(1.0), visc_beta(1.0), art_eps(0.3),
-    art_n(4), flaws(0), full_list(0), vgrad_correct(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
-    art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), dmg_rate(nullptr), xhalf(nullptr), pmass(nullptr),
+    art_n(4), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
+    nsingular(0), singular_warned(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
+    art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), bcorr(nullptr), amat(nullptr),
+    dmg_rate(nullptr), xhalf(nullptr), pmass(nullptr),
     pvol(nullptr), art_active(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0), reverse_stage(0),
     rates_fresh(false)
 {
@@ -72,11 +79,17 @@ PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
   one_coeff = 1;
   comm_forward = NFORWARD;
   comm_reverse = NREVERSE;
+  // compute pair dsph/solid: [1] particles that kept the plain gradient
+  // (kernel moment not invertible) in the last force pass
+  nextra = 1;
+  pvector = new double[nextra];
+  pvector[0] = 0.0;
 }
 
 PairDSPHSolid::~PairDSPHSolid()
 {
   destroy_work();
+  delete[] pvector;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);    // map and elements belong to Pair
@@ -104,12 +117,14 @@ void PairDSPHSolid::settings(int narg, char **arg)
   if (narg < 1)
     error->all(FLERR, "Illegal pair_style dsph/solid command: expected 'pair_style dsph/solid "
                       "dx [hfac eta] [kernel cubic|wendland] [visc alpha beta|off] "
-                      "[artstress eps n|off] [vgrad plain|corrected] [neigh half|full] [flaws seed|off]'");
+                      "[artstress eps n|off] [vgrad plain|corrected] [formulation plain|corrected] "
+                      "[neigh half|full] [flaws seed|off]'");
   const char *cmd = "Pair style dsph/solid";
   dx = DSPHArgs::number(error, FLERR, cmd, "dx", arg[0]);
   if (dx <= 0.0) error->all(FLERR, "Pair style dsph/solid: particle spacing dx must be > 0, got {}", dx);
 
   int iarg = 1;
+  int vgrad_given = -1;
   auto need = [&](int n, const char *what) {
     if (iarg + n >= narg)
       error->all(FLERR, "Pair style dsph/solid: keyword {} needs {}", arg[iarg], what);
@@ -172,6 +187,10 @@ void PairDSPHSolid::settings(int narg, char **arg)
       }
     } else if (kw == "vgrad") {
       vgrad_correct = one_of("plain", "corrected");
+      vgrad_given = vgrad_correct;
+      iarg += 2;
+    } else if (kw == "formulation") {
+      form_corrected = one_of("plain", "corrected");
       iarg += 2;
     } else if (kw == "neigh") {
       full_list = one_of("half", "full");
@@ -191,10 +210,18 @@ void PairDSPHSolid::settings(int narg, char **arg)
     } else
       error->all(FLERR,
                  "Pair style dsph/solid: unknown keyword '{}' (allowed: hfac, kernel, visc, "
-                 "artstress, vgrad, neigh, flaws)", kw);
+                 "artstress, vgrad, formulation, neigh, flaws)", kw);
   }
+  // the corrected formulation is built on the corrected velocity gradient
+  if (form_corrected && vgrad_given == 0)
+    error->all(FLERR, "Pair style dsph/solid: formulation corrected uses the corrected velocity "
+                      "gradient; it cannot be combined with vgrad plain (leave vgrad out, or "
+                      "use vgrad corrected)");
+  // both correct the velocity gradient; only the formulation also the forces
+  need_moment = vgrad_correct || form_corrected;
   h = hfac * dx;
   cut_global = 2.0 * h;
+
 }
 
 /* ----------------------------------------------------------------------
@@ -318,6 +345,7 @@ void PairDSPHSolid::init_style()
                       "potential energy to minimise; relax a scene with a damped run instead "
                       "(fix viscous, see examples/koyna)");
   if (materials.empty()) error->all(FLERR, "Pair style dsph/solid: pair_coeff has not been set");
+  singular_warned = 0;    // the count of particles with the plain gradient, once per run
   DSPHCompat::request_neighbor_list(this, neighbor, instance_me, full_list);
   // sum r.F over owned and ghost atoms is only the virial with a half list
   no_virial_fdotr_compute = full_list ? 1 : 0;
@@ -342,6 +370,8 @@ void PairDSPHSolid::destroy_work()
   memory->destroy(vgrad);
   memory->destroy(vmoment);
   memory->destroy(fvisc);
+  memory->destroy(bcorr);
+  memory->destroy(amat);
   memory->destroy(dmg_rate);
 }
 
@@ -357,6 +387,10 @@ void PairDSPHSolid::grow_work(int n)
   memory->create(art_active, nmax, "pair:art_active");
   memory->create(vmoment, nmax, 9, "pair:vmoment");
   memory->create(fvisc, nmax, 3, "pair:fvisc");
+  if (form_corrected) {
+    memory->create(bcorr, nmax, 9, "pair:bcorr");
+    memory->create(amat, nmax, 9, "pair:amat");
+  }
   memory->create(dmg_rate, nmax, "pair:dmg_rate");
   memory->create(sig_rho2, nmax, 6, "pair:sig_rho2");
   memory->create(art, nmax, 6, "pair:art");
@@ -390,6 +424,11 @@ void PairDSPHSolid::particle_stresses(int nall)
     if (De[i] > 0.0) DSPH::scale_tensile_principal(sig, 1.0 - De[i], sig);
     const double inv_rho2 = 1.0 / (rhoe[i] * rhoe[i]);
     for (int k = 0; k < 6; ++k) sig_rho2[i][k] = sig[k] * inv_rho2;
+    // formulation corrected: sigma B^-T and the volume m/rho of the state
+    if (form_corrected) {
+      pvol[i] = pmass[i] / rhoe[i];
+      DSPH::stress_times_correction(sig, bcorr[i], 1.0, amat[i]);
+    }
     if (art_eps > 0.0) {
       DSPH::artificial_stress(sig, rhoe[i], art_eps, dim, art[i]);
       // a particle without tension has R = 0: its pairs skip the term
@@ -411,36 +450,34 @@ void PairDSPHSolid::particle_stresses(int nall)
    & Lok 1999). A particle with too few neighbours to invert B keeps L.
 ------------------------------------------------------------------------- */
 
-void PairDSPHSolid::correct_gradient(double *L, double *B) const
+bool PairDSPHSolid::correct_gradient(double *L, double *B) const
 {
-  if (domain->dimension == 2) B[8] = 1.0;
-  const double det = B[0] * (B[4] * B[8] - B[5] * B[7]) - B[1] * (B[3] * B[8] - B[5] * B[6]) +
-      B[2] * (B[3] * B[7] - B[4] * B[6]);
-  if (!(std::fabs(det) > 1.0e-3)) return;
-  const double id = 1.0 / det;
-  const double inv[9] = {(B[4] * B[8] - B[5] * B[7]) * id, (B[2] * B[7] - B[1] * B[8]) * id,
-                         (B[1] * B[5] - B[2] * B[4]) * id, (B[5] * B[6] - B[3] * B[8]) * id,
-                         (B[0] * B[8] - B[2] * B[6]) * id, (B[2] * B[3] - B[0] * B[5]) * id,
-                         (B[3] * B[7] - B[4] * B[6]) * id, (B[1] * B[6] - B[0] * B[7]) * id,
-                         (B[0] * B[4] - B[1] * B[3]) * id};
-  double out[9];
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      out[3 * a + b] = L[3 * a] * inv[b] + L[3 * a + 1] * inv[3 + b] + L[3 * a + 2] * inv[6 + b];
-  for (int k = 0; k < 9; ++k) L[k] = out[k];
+  double inv[9];
+  // formulation corrected: a stricter threshold (see dsph_correction.h)
+  const double det_min = form_corrected ? DSPH::moment_det_min_formulation(domain->dimension)
+                                       : DSPH::kMomentDetMin;
+  if (!DSPH::moment_inverse(B, domain->dimension, inv, det_min)) return false;
+  DSPH::right_multiply(L, inv);
+  return true;
 }
 
 void PairDSPHSolid::particle_rates()
 {
   int *type = atom->type;
   double **S = state.tensor(STRESS), **dS = state.tensor(DSTRESS);
+  double *drho = state.scalar(DRHO), *rho = state.scalar(RHO);
   const double hdt = 0.5 * update->dt;
   const bool plane = domain->dimension == 2;
   for (int i = 0; i < atom->nlocal; ++i) {
     const int im = map[type[i]];
     if (im < 0) continue;
     const double G = materials[im].G;
-    if (vgrad_correct) correct_gradient(vgrad[i], vmoment[i]);
+    if (need_moment) {
+      correct_gradient(vgrad[i], vmoment[i]);
+      // formulation corrected: the density rate of the corrected gradient,
+      // so that the pressure work is the adjoint of the pressure force
+      if (form_corrected) drho[i] = -rho[i] * (vgrad[i][0] + vgrad[i][4] + vgrad[i][8]);
+    }
     const double(*L)[3] = reinterpret_cast<const double(*)[3]>(vgrad[i]);
     // midpoint rule: the rotation terms of a forward-Euler step would grow |S|
     double mid[6];
@@ -499,7 +536,7 @@ void PairDSPHSolid::eval_damage_rates(double *rate)
 
 void PairDSPHSolid::rate_pass()
 {
-  if (atom->nmax > nmax) grow_work(atom->nmax);
+  if (atom->nmax > nmax || (form_corrected && !bcorr)) grow_work(std::max(atom->nmax, nmax));
   if (kernel_type == DSPH::KernelType::CubicSpline)
     rates_for<DSPH::CubicSpline>();
   else
@@ -539,13 +576,13 @@ template <class Shape, int DIM> void PairDSPHSolid::rates_dim()
 {
   const bool newton = force->newton_pair;
   if (full_list) {
-    if (vgrad_correct) eval_rates<Shape, DIM, 0, 1, 1>(); else eval_rates<Shape, DIM, 0, 1, 0>();
+    if (need_moment) eval_rates<Shape, DIM, 0, 1, 1>(); else eval_rates<Shape, DIM, 0, 1, 0>();
   } else if (newton) {
-    if (vgrad_correct) eval_rates<Shape, DIM, 1, 0, 1>(); else eval_rates<Shape, DIM, 1, 0, 0>();
+    if (need_moment) eval_rates<Shape, DIM, 1, 0, 1>(); else eval_rates<Shape, DIM, 1, 0, 0>();
     reverse_stage = REVERSE_RATES;
     DSPHCompat::reverse_comm(comm, this);
   } else {
-    if (vgrad_correct) eval_rates<Shape, DIM, 0, 0, 1>(); else eval_rates<Shape, DIM, 0, 0, 0>();
+    if (need_moment) eval_rates<Shape, DIM, 0, 0, 1>(); else eval_rates<Shape, DIM, 0, 0, 0>();
   }
 }
 
@@ -564,18 +601,33 @@ const double *PairDSPHSolid::damage_rates()
 void PairDSPHSolid::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (atom->nmax > nmax) grow_work(atom->nmax);
+  if (atom->nmax > nmax || (form_corrected && !bcorr)) grow_work(std::max(atom->nmax, nmax));
 
   // ghosts need v_eval for the viscosity; the rate pass of this step sent it
   if (!rates_fresh) {
     comm_stage = COMM_VEL_RHO;
     DSPHCompat::forward_comm(comm, this);
   }
+  const bool fresh = rates_fresh;
   rates_fresh = false;
   if (kernel_type == DSPH::KernelType::CubicSpline)
-    forces_of_state<DSPH::CubicSpline>();
+    forces_of_state<DSPH::CubicSpline>(fresh);
   else
-    forces_of_state<DSPH::WendlandC2>();
+    forces_of_state<DSPH::WendlandC2>(fresh);
+  pvector[0] = (double) nsingular;
+  // once per run, at its first force evaluation (setup): say how many
+  // particles keep the plain gradient
+  if (form_corrected && !singular_warned) {
+    singular_warned = 1;
+    bigint all = 0;
+    MPI_Allreduce(&nsingular, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (all > 0 && comm->me == 0)
+      error->warning(FLERR, "Pair style dsph/solid: formulation corrected: {} particles have too "
+                            "few neighbours to invert the kernel moment B (|det B| <= {}) and "
+                            "use the plain kernel gradient; compute pair dsph/solid gives their "
+                            "number at each step", all,
+                     DSPH::moment_det_min_formulation(domain->dimension));
+  }
 
   // elastic strain energy of the acting stress as the pair energy
   if (eflag) {
@@ -598,10 +650,18 @@ void PairDSPHSolid::compute(int eflag, int vflag)
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-template <class Shape> void PairDSPHSolid::forces_of_state()
+template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
 {
   comm_stage = COMM_STATE;
   DSPHCompat::forward_comm(comm, this);
+  if (form_corrected) {
+    // the correction B^-T of the force positions, then to the ghosts (the
+    // rate pass has B of the half-step positions: reused here it conserves
+    // the energy as well, but not the angular momentum)
+    moment_pass<Shape>();
+    comm_stage = COMM_BCORR;
+    DSPHCompat::forward_comm(comm, this);
+  }
   particle_stresses(atom->nlocal + atom->nghost);
 
   const bool visc = (visc_alpha > 0.0 || visc_beta > 0.0);
@@ -643,10 +703,18 @@ double PairDSPHSolid::viscous_power(double **v) const
 template <class Shape, int DIM, int NEWTON, int FULL>
 void PairDSPHSolid::forces_for(bool visc, bool artflag)
 {
+  if (form_corrected) {
+    if (visc) {
+      if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 1>();
+    } else {
+      if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 1>();
+    }
+    return;
+  }
   if (visc) {
-    if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0>();
+    if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 0>();
   } else {
-    if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0>();
+    if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 0>();
   }
 }
 
@@ -713,10 +781,93 @@ template <class Shape, int DIM, int NEWTON, int FULL, int CORR> void PairDSPHSol
 /* ---------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
+   formulation corrected: the kernel moment B at the force positions with
+   the volumes of the state, and per owned particle C = B^-T (the identity
+   where B cannot be inverted). With B, V and the positions of the force
+   pass, sum_k F_k . v_k = -sum_i V_i sigma_i : L~_i holds for any velocity
+   field with the same operator, so also the torque of a rigid rotation
+   vanishes (angular momentum is conserved).
+------------------------------------------------------------------------- */
+
+template <class Shape> void PairDSPHSolid::moment_pass()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  double *rho = state.scalar(RHO);
+  double *rmass = atom->rmass, *mass = atom->mass;
+  int *type = atom->type;
+  for (int i = 0; i < nall; ++i) {
+    for (int k = 0; k < 9; ++k) vmoment[i][k] = 0.0;
+    pmat[i] = map[type[i]];
+    if (pmat[i] < 0) continue;
+    pmass[i] = rmass ? rmass[i] : mass[type[i]];
+    pvol[i] = pmass[i] / rho[i];
+  }
+  if (domain->dimension == 2)
+    moment_dim<Shape, 2>();
+  else
+    moment_dim<Shape, 3>();
+  nsingular = 0;
+  const int dim = domain->dimension;
+  for (int i = 0; i < nlocal; ++i) {
+    if (pmat[i] < 0) {
+      for (int k = 0; k < 9; ++k) bcorr[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
+      continue;
+    }
+    if (!DSPH::moment_correction(vmoment[i], dim, bcorr[i], DSPH::moment_det_min_formulation(dim)))
+      ++nsingular;
+  }
+}
+
+template <class Shape, int DIM> void PairDSPHSolid::moment_dim()
+{
+  if (full_list)
+    eval_moment<Shape, DIM, 0, 1>();
+  else if (force->newton_pair) {
+    eval_moment<Shape, DIM, 1, 0>();
+    reverse_stage = REVERSE_MOMENT;
+    DSPHCompat::reverse_comm(comm, this);
+  } else
+    eval_moment<Shape, DIM, 0, 0>();
+}
+
+template <class Shape, int DIM, int NEWTON, int FULL> void PairDSPHSolid::eval_moment()
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  const DSPH::Kernel<Shape> kernel(DIM, h);
+  const double cutsq_global = cut_global * cut_global;
+  const int inum = list->inum;
+  int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    if (pmat[i] < 0) continue;
+    const double xi = x[i][0], yi = x[i][1], zi = (DIM == 3) ? x[i][2] : 0.0;
+    const double ci = -pvol[i];
+    double *Bi = vmoment[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (pmat[j] < 0) continue;
+      const double dxij = xi - x[j][0], dyij = yi - x[j][1];
+      const double dzij = (DIM == 3) ? zi - x[j][2] : 0.0;
+      const double rsq = dxij * dxij + dyij * dyij + ((DIM == 3) ? dzij * dzij : 0.0);
+      if (rsq >= cutsq_global || rsq == 0.0) continue;
+      const double r = std::sqrt(rsq);
+      const double dwr = kernel.dwdr(r) / r;
+      const double gx = dwr * dxij, gy = dwr * dyij, gz = dwr * dzij;    // grad_i W_ij
+      // B_i += V_j (x_j - x_i) (x) grad_i W; the same form for j
+      add_outer<DIM>(Bi, -pvol[j], dxij, dyij, dzij, gx, gy, gz);
+      if (!FULL && (NEWTON || j < nlocal)) add_outer<DIM>(vmoment[j], ci, dxij, dyij, dzij, gx, gy, gz);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
    pass 2: stress divergence, artificial viscosity and artificial stress
 ------------------------------------------------------------------------- */
 
-template <class Shape, int DIM, int NEWTON, int FULL, int VISC, int ART>
+template <class Shape, int DIM, int NEWTON, int FULL, int VISC, int ART, int FORM>
 void PairDSPHSolid::eval_forces()
 {
   double **x = atom->x, **f = atom->f;
@@ -742,6 +893,8 @@ void PairDSPHSolid::eval_forces()
     const double mi = pmass[i];
     const double rhoi = rho[i];
     const double *si = sig_rho2[i];
+    const double *ai = FORM ? amat[i] : nullptr;
+    const double pvi = FORM ? pvol[i] : 0.0;
     const double *ri = art[i];
     const int arti = ART ? art_active[i] : 0;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
@@ -768,14 +921,21 @@ void PairDSPHSolid::eval_forces()
       const bool jown = !FULL && (NEWTON || j < nlocal);
 
       // T = sigma_i/rho_i^2 + sigma_j/rho_j^2 (- Pi) (+ f^n (R_i + R_j)),
-      // Voigt order xx yy zz xy xz yz; in 2D only xx, yy, xy act
-      const double *sj = sig_rho2[j];
-      double txx = si[0] + sj[0], tyy = si[1] + sj[1], txy = si[3] + sj[3];
+      // Voigt order xx yy zz xy xz yz; in 2D only xx, yy, xy act.
+      // formulation corrected: T holds only the viscous and artificial
+      // terms; the stress acts through V_i V_j (sigma_i C_i + sigma_j C_j)
+      double txx = 0.0, tyy = 0.0, txy = 0.0;
       double tzz = 0.0, txz = 0.0, tyz = 0.0;
-      if (DIM == 3) {
-        tzz = si[2] + sj[2];
-        txz = si[4] + sj[4];
-        tyz = si[5] + sj[5];
+      if (!FORM) {
+        const double *sj = sig_rho2[j];
+        txx = si[0] + sj[0];
+        tyy = si[1] + sj[1];
+        txy = si[3] + sj[3];
+        if (DIM == 3) {
+          tzz = si[2] + sj[2];
+          txz = si[4] + sj[4];
+          tyz = si[5] + sj[5];
+        }
       }
       if (VISC) {
         const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
@@ -813,14 +973,29 @@ void PairDSPHSolid::eval_forces()
       }
       const double mm = mi * mj;
       // F_i = m_i m_j (T . grad_i W)
-      double fx, fy, fz = 0.0;
-      if (DIM == 3) {
-        fx = mm * (txx * gx + txy * gy + txz * gz);
-        fy = mm * (txy * gx + tyy * gy + tyz * gz);
-        fz = mm * (txz * gx + tyz * gy + tzz * gz);
-      } else {
-        fx = mm * (txx * gx + txy * gy);
-        fy = mm * (txy * gx + tyy * gy);
+      double fx = 0.0, fy = 0.0, fz = 0.0;
+      if (!FORM || VISC || ART) {
+        if (DIM == 3) {
+          fx = mm * (txx * gx + txy * gy + txz * gz);
+          fy = mm * (txy * gx + tyy * gy + tyz * gz);
+          fz = mm * (txz * gx + tyz * gy + tzz * gz);
+        } else {
+          fx = mm * (txx * gx + txy * gy);
+          fy = mm * (txy * gx + tyy * gy);
+        }
+      }
+      // corrected: F_i += V_i V_j (A_i + A_j) . grad_i W, A = sigma B^-T
+      if (FORM) {
+        const double *aj = amat[j];
+        const double vv = pvi * pvol[j];
+        if (DIM == 3) {
+          fx += vv * ((ai[0] + aj[0]) * gx + (ai[1] + aj[1]) * gy + (ai[2] + aj[2]) * gz);
+          fy += vv * ((ai[3] + aj[3]) * gx + (ai[4] + aj[4]) * gy + (ai[5] + aj[5]) * gz);
+          fz += vv * ((ai[6] + aj[6]) * gx + (ai[7] + aj[7]) * gy + (ai[8] + aj[8]) * gz);
+        } else {
+          fx += vv * ((ai[0] + aj[0]) * gx + (ai[1] + aj[1]) * gy);
+          fy += vv * ((ai[3] + aj[3]) * gx + (ai[4] + aj[4]) * gy);
+        }
       }
       fxi += fx;
       fyi += fy;
@@ -868,6 +1043,14 @@ int PairDSPHSolid::pack_forward_comm(int n, int *list, double *buf, int pbc_flag
       buf[m++] = ve[j][1] + (shift ? dv[1] : 0.0);
       buf[m++] = ve[j][2] + (shift ? dv[2] : 0.0);
       buf[m++] = rho[j];
+    } else if (comm_stage == COMM_BCORR) {
+      if (domain->dimension == 2) {
+        buf[m++] = bcorr[j][0];
+        buf[m++] = bcorr[j][1];
+        buf[m++] = bcorr[j][3];
+        buf[m++] = bcorr[j][4];
+      } else
+        for (int c = 0; c < 9; ++c) buf[m++] = bcorr[j][c];
     } else {
       buf[m++] = rho[j];
       for (int c = 0; c < 6; ++c) buf[m++] = S[j][c];
@@ -888,6 +1071,16 @@ void PairDSPHSolid::unpack_forward_comm(int n, int first, double *buf)
       ve[i][1] = buf[m++];
       ve[i][2] = buf[m++];
       rho[i] = buf[m++];
+    } else if (comm_stage == COMM_BCORR) {
+      if (domain->dimension == 2) {
+        bcorr[i][0] = buf[m++];
+        bcorr[i][1] = buf[m++];
+        bcorr[i][3] = buf[m++];
+        bcorr[i][4] = buf[m++];
+        bcorr[i][2] = bcorr[i][5] = bcorr[i][6] = bcorr[i][7] = 0.0;
+        bcorr[i][8] = 1.0;
+      } else
+        for (int c = 0; c < 9; ++c) bcorr[i][c] = buf[m++];
     } else {
       rho[i] = buf[m++];
       for (int c = 0; c < 6; ++c) S[i][c] = buf[m++];
@@ -904,8 +1097,10 @@ int PairDSPHSolid::pack_reverse_comm(int n, int first, double *buf)
     if (reverse_stage == REVERSE_RATES) {
       buf[m++] = drho[i];
       for (int k = 0; k < 9; ++k) buf[m++] = vgrad[i][k];
-      if (vgrad_correct)
+      if (need_moment)
         for (int k = 0; k < 9; ++k) buf[m++] = vmoment[i][k];
+    } else if (reverse_stage == REVERSE_MOMENT) {
+      for (int k = 0; k < 9; ++k) buf[m++] = vmoment[i][k];
     } else
       for (int k = 0; k < 3; ++k) buf[m++] = fvisc[i][k];
   }
@@ -921,8 +1116,10 @@ void PairDSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
     if (reverse_stage == REVERSE_RATES) {
       drho[j] += buf[m++];
       for (int c = 0; c < 9; ++c) vgrad[j][c] += buf[m++];
-      if (vgrad_correct)
+      if (need_moment)
         for (int c = 0; c < 9; ++c) vmoment[j][c] += buf[m++];
+    } else if (reverse_stage == REVERSE_MOMENT) {
+      for (int c = 0; c < 9; ++c) vmoment[j][c] += buf[m++];
     } else
       for (int c = 0; c < 3; ++c) fvisc[j][c] += buf[m++];
   }
@@ -931,6 +1128,7 @@ void PairDSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 double PairDSPHSolid::memory_usage()
 {
   // sig_rho2, art (6 each), vgrad, vmoment (9 each), fvisc, xhalf (3 each),
-  // dmg_rate, pmass, pvol, pcL; art_active, pmat
-  return (double) nmax * (41 * sizeof(double) + 2 * sizeof(int));
+  // dmg_rate, pmass, pvol, pcL; art_active, pmat; formulation corrected:
+  // bcorr, amat (9 each)
+  return (double) nmax * ((41 + (bcorr ? 18 : 0)) * sizeof(double) + 2 * sizeof(int));
 }

@@ -68,6 +68,10 @@ class PairDSPHSolid : public Pair {
   int flaws;
   int full_list;    // full neighbour list: each pair twice, no reverse communication
   int vgrad_correct;    // velocity gradient times the inverse kernel moment (exact for linear v)
+  int form_corrected;   // formulation corrected: corrected gradient in rates and forces (dual pair)
+  int need_moment;      // the rate pass sums the kernel moment B (vgrad or formulation corrected)
+  bigint nsingular;     // owned particles whose B was not inverted in the last force pass
+  int singular_warned;  // the setup warning about such particles was printed
   bigint flaw_seed;
 
   std::vector<DSPH::Material> materials;
@@ -80,6 +84,8 @@ class PairDSPHSolid : public Pair {
   double **vgrad;       // velocity gradient, row major 3x3
   double **vmoment;     // kernel moment sum V_j (x_j - x_i) (x) grad_i W, row major 3x3
   double **fvisc;       // artificial-viscosity part of the force
+  double **bcorr;       // formulation corrected: C = B^-T at the force positions (identity if singular)
+  double **amat;        // formulation corrected: sigma C (damaged total stress), row major 3x3
   double *dmg_rate;     // d(D^1/3)/dt of the advanced state
   // per particle once per pass instead of per pair
   double **xhalf;       // half-step position x - dt/2 v_eval (rate pass)
@@ -98,15 +104,19 @@ class PairDSPHSolid : public Pair {
   void destroy_work();
   void read_materials(const char *file, std::vector<DSPH::Material> &out);
   template <class Shape, int DIM, int NEWTON, int FULL, int CORR> void eval_rates();
-  template <class Shape, int DIM, int NEWTON, int FULL, int VISC, int ART> void eval_forces();
+  template <class Shape, int DIM, int NEWTON, int FULL, int VISC, int ART, int FORM>
+  void eval_forces();
+  template <class Shape, int DIM, int NEWTON, int FULL> void eval_moment();
+  template <class Shape, int DIM> void moment_dim();
+  template <class Shape> void moment_pass();
   template <class Shape> void rates_for();
-  template <class Shape> void forces_of_state();
+  template <class Shape> void forces_of_state(bool fresh);
   template <class Shape, int DIM> void rates_dim();
   template <class Shape, int DIM> void forces_dim(bool visc);
   template <class Shape, int DIM, int NEWTON, int FULL> void forces_for(bool visc, bool artflag);
   void particle_stresses(int nall);
   void particle_rates();
-  void correct_gradient(double *L, double *B) const;
+  bool correct_gradient(double *L, double *B) const;
   void eval_damage_rates(double *rate);
 };
 
