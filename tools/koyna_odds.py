@@ -265,14 +265,21 @@ def plot(stats, runs, det, path):
         if stats[k]["n"] < 2:
             continue
         m = abs(stats[k]["mean"]) or 1.0
-        ax.loglog(n, [r[k] / m for r in rows], "o-", color=c, label=labels[k])
-    ax.loglog(n, [r["detached"] for r in rows], "s-", color="tab:red",
-              label="P(crest detaches), Wilson")
+        pts = [(x, r[k] / m) for x, r in zip(n, rows) if np.isfinite(r[k]) and r[k] > 0]
+        if pts:
+            ax.plot(*zip(*pts), "o-", color=c, label=labels[k] + " (relative)")
+    ax.plot(n, [r["detached"] for r in rows], "s-", color="tab:red",
+            label="P(crest detaches), Wilson (absolute)")
     if n:
-        ax.loglog(n, [rows[0]["dfrac_end"] / (abs(stats["dfrac_end"]["mean"]) or 1.0)
-                      * math.sqrt(n[0] / x) for x in n], "k:", label="1/sqrt(N)")
-    ax.set_xlabel("number of seeds N")
-    ax.set_ylabel("95 % CI half-width (relative to the mean)")
+        ref = rows[-1]["first_damage_t"] / (abs(stats["first_damage_t"]["mean"]) or 1.0)
+        ax.plot(n, [ref * math.sqrt(n[-1] / x) for x in n], "k:", label="1/sqrt(N)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xticks(n)
+    ax.set_xticklabels([str(x) for x in n])
+    ax.minorticks_off()
+    ax.set_xlabel("number of seeds N (the first N)")
+    ax.set_ylabel("95 % CI half-width")
     ax.legend(fontsize=7)
     d = stats["detached"]
     t_end = runs[0]["t_end"] if runs else float("nan")
