@@ -11,7 +11,10 @@
 //   [6] Dfrac = sum_g V0 D / sum_g V0
 //   [7] KE + Eel + PE
 //   [8] Efrac: energy released by damage (whole system, from fix
-//              dsph/integrate); W = d[7] + [4] + [8] up to the model's residual
+//              dsph/integrate)
+//   [9] Eabs: sum of compute_scalar() of all fix dsph/absorb, the energy the
+//              absorbing boundaries took out of the body;
+//              W = d[7] + [4] + [8] + [9] up to the model's residual
 // (sum_g: over the owned atoms of the compute group, then over ranks)
 
 #include "compute_dsph_energy.h"
@@ -158,9 +161,11 @@ void ComputeDSPHEnergy::compute_vector()
   double all[5];
   MPI_Allreduce(local, all, 5, MPI_DOUBLE, MPI_SUM, world);
 
-  double ground = 0.0;
+  double ground = 0.0, absorbed = 0.0;
   for (Fix *fix : DSPHCompat::fix_list(modify)) {
     if (strcmp(fix->style, "dsph/ground") == 0 && fix->scalar_flag) ground += fix->compute_scalar();
+    if (strcmp(fix->style, "dsph/absorb") == 0 && fix->scalar_flag)
+      absorbed += fix->compute_scalar();
   }
 
   vector[KINETIC] = all[0] * force->mvv2e;
@@ -171,4 +176,5 @@ void ComputeDSPHEnergy::compute_vector()
   vector[DAMAGE_FRACTION] = (all[4] > 0.0) ? all[3] / all[4] : 0.0;
   vector[TOTAL] = vector[KINETIC] + vector[ELASTIC] + vector[GRAVITY];
   vector[FRACTURE] = integrator->compute_vector(4);
+  vector[ABSORBED] = absorbed;
 }

@@ -1,7 +1,8 @@
 /* -*- c++ -*- DAMAGE-SPH: compute dsph/energy
    Global energy balance of a group of dsph/solid particles: kinetic,
    elastic strain, gravitational potential energy, energy dissipated by
-   artificial viscosity, work of fix dsph/ground, damage fraction, total.
+   artificial viscosity, work of fix dsph/ground, damage fraction, total,
+   fracture dissipation, energy absorbed by fix dsph/absorb boundaries.
    All entries are totals (intensive for thermo normalisation). */
 
 #ifdef COMPUTE_CLASS
@@ -22,7 +23,10 @@ namespace LAMMPS_NS {
 class ComputeDSPHEnergy : public Compute {
  public:
   // vector entries (0-based): c_ID[1] is KINETIC
-  enum { KINETIC, ELASTIC, GRAVITY, DISSIPATED, GROUND_WORK, DAMAGE_FRACTION, TOTAL, FRACTURE, NVALUES };
+  enum {
+    KINETIC, ELASTIC, GRAVITY, DISSIPATED, GROUND_WORK, DAMAGE_FRACTION, TOTAL, FRACTURE,
+    ABSORBED, NVALUES
+  };
 
   ComputeDSPHEnergy(class LAMMPS *, int, char **);
   ~ComputeDSPHEnergy() override;

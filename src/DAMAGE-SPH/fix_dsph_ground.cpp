@@ -69,7 +69,7 @@ int direction_of(const char *s)
 FixDSPHGround::FixDSPHGround(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), mstyle(SINE), amplitude_kind(ACCELERATION), start_steady(0),
     file_format(-1), scale(1.0), baseline_linear(0), warned_end(0), xref(nullptr), time_fix(0.0),
-    work_local(0.0), work_old(0.0), time_old(0.0), integrator(nullptr)
+    work_local(0.0), work_old(0.0), time_old(0.0), stepped(0), integrator(nullptr)
 {
   const char *usage =
       "fix ID group dsph/ground sine x|y|z A f phi [x|y|z A f phi ...] "
@@ -83,6 +83,7 @@ FixDSPHGround::FixDSPHGround(LAMMPS *lmp, int narg, char **arg) :
     user_amp[c] = freq[c] = user_phase[c] = 0.0;
     acc_amp[c] = omega[c] = acc_phase[c] = 0.0;
     comp_of_dir[c] = -1;
+    step_du[c] = step_vhalf[c] = vel_eval[c] = 0.0;
   }
 
   int iarg = 3;
@@ -556,6 +557,7 @@ void FixDSPHGround::initial_integrate(int)
       p += f[i][0] * step_du[0] + f[i][1] * step_du[1] + f[i][2] * step_du[2];
   work_old = p;
   time_old = time_fix;
+  stepped = 1;
 
   time_fix += dt;
   set_state(true);
@@ -627,6 +629,32 @@ double FixDSPHGround::compute_vector(int n)
   if (n >= 7 && n <= 9) return v[n - 7];
   if (n >= 10 && n <= 12) return a[n - 10];
   return 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   the velocity of the ground in the current step, as dsph/solid sees it
+   (v_eval of the ground particles): du/dt of the step; before the first
+   step v_g(0); after read_restart, before the first step of the new
+   instance, du/dt of the last step (u(t) - u(t - dt))/dt with the current dt
+------------------------------------------------------------------------- */
+
+void *FixDSPHGround::extract(const char *name, int &dim)
+{
+  if (strcmp(name, "v_eval") != 0) return nullptr;
+  dim = 1;
+  if (stepped) {
+    for (int k = 0; k < 3; ++k) vel_eval[k] = step_vhalf[k];
+  } else if (time_fix == 0.0 || time_fix < update->dt) {
+    double a[3], u[3];
+    ground_state(time_fix, a, vel_eval, u);
+  } else {
+    const double dt = update->dt;
+    double a[3], v[3], un[3], uo[3];
+    ground_state(time_fix, a, v, un);
+    ground_state(time_fix - dt, a, v, uo);
+    for (int k = 0; k < 3; ++k) vel_eval[k] = (un[k] - uo[k]) / dt;
+  }
+  return vel_eval;
 }
 
 /* ----------------------------------------------------------------------

@@ -43,6 +43,9 @@ class FixDSPHGround : public Fix {
   void final_integrate() override;
   double compute_scalar() override;
   double compute_vector(int) override;
+  // "v_eval" (dim 1): the ground velocity of the current step as the ground
+  // particles' rates are evaluated with it, for fix dsph/absorb
+  void *extract(const char *, int &) override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -89,6 +92,8 @@ class FixDSPHGround : public Fix {
   double work_old;     // this rank's sum f_g . du_g with the forces at the start of the step
   double step_du[3], step_vhalf[3];    // ground displacement and half-step velocity of the step
   double time_old;     // time_fix at the start of the step
+  int stepped;         // a step has been made since the fix was defined
+  double vel_eval[3];  // what extract("v_eval") points to
   class Fix *integrator;    // found by style: its sums by compute_vector()
   DSPHState::View state;
 

@@ -13,10 +13,10 @@ CACHE = os.environ.get("DSPH_CACHE", "/var/cache/damage-sph")
 
 # (example folder, input) pairs: every example that runs in seconds
 # (plate, rings and koyna take minutes; their own tests cover them)
-EXAMPLES = [("energy", "in.energy"), ("gradykipp", "in.gradykipp"), ("gravity", "in.gravity"),
-            ("interface", "in.interface"), ("interface", "in.press"), ("notch", "in.notch"),
-            ("shake", "in.shake"), ("spall", "in.spall"), ("spectrum", "in.spectrum"),
-            ("wave", "in.wave")]
+EXAMPLES = [("absorb", "in.absorb"), ("energy", "in.energy"), ("gradykipp", "in.gradykipp"),
+            ("gravity", "in.gravity"), ("interface", "in.interface"), ("interface", "in.press"),
+            ("notch", "in.notch"), ("shake", "in.shake"), ("spall", "in.spall"),
+            ("spectrum", "in.spectrum"), ("wave", "in.wave")]
 
 
 def example_tree():
