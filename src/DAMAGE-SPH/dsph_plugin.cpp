@@ -28,7 +28,7 @@ template <int I> void *compute_factory(void *lmp, int narg, char **arg)
 // the plugin API wants plain function pointers: one instantiation per entry
 lammpsplugin_factory1 *const pair_factories[] = {&pair_factory<0>};
 lammpsplugin_factory2 *const fix_factories[] = {&fix_factory<0>, &fix_factory<1>, &fix_factory<2>,
-                                                 &fix_factory<3>};
+                                                 &fix_factory<3>, &fix_factory<4>, &fix_factory<5>};
 lammpsplugin_factory2 *const compute_factories[] = {&compute_factory<0>, &compute_factory<1>};
 static_assert(sizeof(pair_factories) / sizeof(pair_factories[0]) == DSPHStyles::npair_styles,
               "one pair factory per entry of DSPHStyles::pair_styles");

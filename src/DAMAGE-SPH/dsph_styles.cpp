@@ -4,8 +4,10 @@
 
 #include "compute_dsph_energy.h"
 #include "compute_dsph_stress_atom.h"
+#include "fix_dsph_absorb.h"
 #include "fix_dsph_ground.h"
 #include "fix_dsph_integrate.h"
+#include "fix_dsph_reservoir.h"
 #include "fix_dsph_spectrum.h"
 #include "fix_dsph_state.h"
 #include "pair_dsph_solid.h"
@@ -45,6 +47,10 @@ namespace DSPHStyles {
        &make_fix<FixDSPHSpectrum>},
       {"DSPH/STATE", "internal: per-particle state of dsph/solid (made by dsph/integrate)",
        &make_fix<FixDSPHState>},
+      {"dsph/absorb", "Lysmer-Kuhlemeyer absorbing (viscous) boundary of a group",
+       &make_fix<FixDSPHAbsorb>},
+      {"dsph/reservoir", "reservoir on a vertical face: Westergaard added mass, hydrostatic pressure",
+       &make_fix<FixDSPHReservoir>},
   };
   const ComputeStyleEntry compute_styles[ncompute_styles] = {
       {"dsph/energy", "kinetic, elastic, gravitational, dissipated energy, damage fraction",
