@@ -5,8 +5,8 @@ Koyna scene (and the extrapolated wall time of its full run), 1 vs 2 MPI
 ranks, and the MACHDYN anchors smd/ulsph and smd/tlsph run in the same
 LAMMPS executable as DAMAGE-SPH (loaded as a plugin).
 
-  bench/run_bench.py                      # all cases (about 10 minutes)
-  bench/run_bench.py --quick              # smoke run (under a minute)
+  bench/run_bench.py                      # all cases (6 to 7 minutes on 2 idle cores)
+  bench/run_bench.py --quick              # smoke run (under 30 s)
   bench/run_bench.py --cases anchors,koyna --repeat 5
   bench/run_bench.py --plot bench/results.csv   # draws bench/scaling.png
 
@@ -23,14 +23,18 @@ import hashlib
 import os
 import re
 import shutil
+import signal
 import statistics
 import subprocess
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 CACHE = os.environ.get("DSPH_CACHE", "/var/cache/damage-sph")
+
+CHILD = [None]   # pid of the LAMMPS run in progress
 
 ALL_CASES = ["block2d", "block3d", "damage", "koyna", "parallel", "anchors"]
 
@@ -44,7 +48,8 @@ SMALL = {2: (10, 6, 0), 3: (5, 5, 5)}   # tiny runs: the RSS baseline
 CSV_COLUMNS = [
     ("case", "case name"),
     ("code", "dsph (pair_style dsph/solid), dsph_noart (artstress off), ulsph (smd/ulsph), tlsph (smd/tlsph)"),
-    ("variant", "material, rank count or Koyna phase"),
+    ("variant", "material, initial state (sine: half-sine velocity; checker: and a density checkerboard, half the "
+                "particles in tension from the start, the same at every size), rank count, or Koyna phase"),
     ("binary", "built-in (build/lmp, styles compiled in) or plugin (PLUGIN+MACHDYN LAMMPS, DAMAGE-SPH loaded with plugin load)"),
     ("N", "particles"),
     ("dim", "dimension"),
@@ -60,6 +65,7 @@ CSV_COLUMNS = [
     ("modify_s", "'Modify' section (dsph/solid: rate pass in fix dsph/integrate pre_force, and the integration), s"),
     ("comm_s", "'Comm' section, s"),
     ("cpu_pct", "LAMMPS '% CPU use' of the median run (below ~95: the core was shared)"),
+    ("cpu_us_per_pstep", "us_per_pstep * cpu_pct / 100: CPU time per particle-step, the estimate to use where the core was shared"),
     ("rss_kB", "peak resident set size of the run (largest process; per rank with 2 ranks), kB (getrusage of the child)"),
     ("rss_small_kB", "peak RSS of a tiny run (same code, dimension, ranks), kB"),
     ("rss_B_per_particle", "(rss_kB - rss_small_kB) * 1024 / N per rank: bytes per particle beyond the fixed footprint"),
@@ -74,9 +80,36 @@ def sh(cmd):
         return ""
 
 
+def show(path):
+    """A path for the header: relative to the repository, or under $DSPH_CACHE, else its name only."""
+    path = os.path.abspath(path)
+    if path.startswith(REPO + os.sep):
+        return os.path.relpath(path, REPO)
+    if path.startswith(os.path.abspath(CACHE) + os.sep):
+        return "$DSPH_CACHE/" + os.path.relpath(path, os.path.abspath(CACHE))
+    return "%s (outside the repository)" % os.path.basename(path)
+
+
 def sha(path):
     with open(path, "rb") as f:
         return hashlib.sha256(f.read()).hexdigest()[:12]
+
+
+def busy_cores(interval=1.0):
+    """Cores busy (any process) over `interval` s, from /proc/stat."""
+    def snap():
+        with open("/proc/stat") as f:
+            v = [int(x) for x in f.readline().split()[1:]]
+        return sum(v), v[3] + (v[4] if len(v) > 4 else 0)
+    try:
+        t1, i1 = snap()
+        time.sleep(interval)
+        t2, i2 = snap()
+    except (OSError, ValueError):
+        return None
+    if t2 == t1:
+        return None
+    return (1.0 - (i2 - i1) / float(t2 - t1)) * (os.cpu_count() or 1)
 
 
 def parse_log(path):
@@ -126,9 +159,28 @@ class Runner:
         self.rows = []
         self.small_rss = {}
         self.retried = 0
+        self.waited = 0.0
+
+    def wait_idle(self, ranks):
+        """Wait (at most --wait-idle s) until `ranks` cores are idle, from /proc/stat over 1 s."""
+        if self.args.wait_idle <= 0 or not os.path.exists("/proc/stat"):
+            return
+        ncpu = os.cpu_count() or 1
+        t0 = time.time()
+        while True:
+            busy = busy_cores()
+            if busy is None or busy <= ncpu - ranks + 0.25:
+                break
+            if time.time() - t0 > self.args.wait_idle:
+                print("   (still %.1f of %d cores busy after %.0f s: running anyway)" % (busy, ncpu, time.time() - t0), flush=True)
+                break
+            time.sleep(2.0)
+        self.waited += time.time() - t0
 
     def run(self, exe, inp, vars_, ranks=1, cwd=None, tag="run", retry=0):
         """Run LAMMPS once; returns (runs, extra, rss_kB)."""
+        if tag != "small":
+            self.wait_idle(ranks)
         self.count += 1
         log = os.path.join(self.tmp, "log.%s.%d" % (tag, self.count))
         cmd = []
@@ -145,8 +197,10 @@ class Runner:
             print("   $", " ".join(cmd), flush=True)
         p = subprocess.Popen(cmd, cwd=cwd or self.tmp, env=env,
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        CHILD[0] = p.pid
         out = p.stdout.read().decode(errors="replace")
         _, status, ru = os.wait4(p.pid, 0)
+        CHILD[0] = None
         p.returncode = os.waitstatus_to_exitcode(status) if hasattr(os, "waitstatus_to_exitcode") else status
         if p.returncode != 0 or not os.path.exists(log):
             tail = out[-2000:]
@@ -158,7 +212,7 @@ class Runner:
         if not self.args.keep_logs:
             os.remove(log)
         cpu = last_run(runs)["cpu"] if runs else None
-        if cpu is not None and cpu < self.args.min_cpu and retry < self.args.retries:
+        if tag != "small" and cpu is not None and cpu < self.args.min_cpu and retry < self.args.retries:
             # the core was taken by another process during the run: its wall time is not the code's
             self.retried += 1
             print("   (%s: %.0f%% CPU use, below --min-cpu %.0f: run again)" % (tag, cpu, self.args.min_cpu), flush=True)
@@ -166,7 +220,7 @@ class Runner:
         return runs, extra, ru.ru_maxrss
 
     # ---- one measured configuration -------------------------------------
-    def record(self, case, code, variant, binary, dim, ranks, results, runs_pick, sanity_key, rss_base=True):
+    def record(self, case, code, variant, binary, dim, ranks, results, runs_pick, sanity_key, rss_base=True, exe=None):
         """results: list of (runs, extra, rss) over the repeats."""
         picks = [runs_pick(r[0]) for r in results]
         walls = [p["loop"] for p in picks]
@@ -175,7 +229,8 @@ class Runner:
         p = picks[imed]
         N, steps = p["natoms"], p["steps"]
         rss = max(r[2] for r in results)
-        small = self.small_rss.get((code, dim, ranks)) if rss_base else None
+        exe = exe or (self.plmp if binary == "plugin" else self.lmp)
+        small = self.small_rss.get((code, dim, ranks, exe)) if rss_base else None
         per = (rss - small) * 1024.0 / (N / ranks) if small is not None else None
         sanity = ""
         for line in results[imed][1]:
@@ -189,18 +244,20 @@ class Runner:
                    pair_s="%.4f" % p["sec"].get("Pair", 0.0), neigh_s="%.4f" % p["sec"].get("Neigh", 0.0),
                    modify_s="%.4f" % p["sec"].get("Modify", 0.0), comm_s="%.4f" % p["sec"].get("Comm", 0.0),
                    cpu_pct="%.1f" % p["cpu"] if p["cpu"] is not None else "",
+                   cpu_us_per_pstep="%.4f" % (1e6 * med / (N * steps) * p["cpu"] / 100.0) if p["cpu"] is not None else "",
                    rss_kB=rss, rss_small_kB=small if small is not None else "",
                    rss_B_per_particle="%.0f" % per if per is not None else "",
                    sanity=sanity)
         self.rows.append(row)
         print("  %-9s %-10s %-11s N=%-8d %dD steps=%-5d ranks=%d  %8.4f us/pstep  wall %7.3f s  "
-              "neighs %s  cpu %s%%  rss %d kB (%s B/particle)  %s"
+              "neighs %s  cpu %s%% (%s us cpu)  rss %d kB (%s B/particle)  %s"
               % (case, code, variant, N, dim, steps, ranks, float(row["us_per_pstep"]), med,
-                 row["neighs_half"], row["cpu_pct"], rss, row["rss_B_per_particle"] or "-", sanity), flush=True)
+                 row["neighs_half"], row["cpu_pct"], row["cpu_us_per_pstep"], rss, row["rss_B_per_particle"] or "-",
+                 sanity), flush=True)
         return row
 
     def small(self, code, dim, ranks, exe, inp, vars_):
-        key = (code, dim, ranks)
+        key = (code, dim, ranks, exe)
         if key in self.small_rss:
             return
         nx, ny, nz = SMALL[dim]
@@ -239,9 +296,9 @@ def case_block(R, dim):
     R.small("dsph", dim, 1, R.lmp, inp, block_vars(0, 0, 0, 10, mat="concrete"))
     for nx, ny, nz in [(s[0], s[1], s[2]) for s in sizes]:
         steps = [s[3] for s in sizes if s[:3] == (nx, ny, nz)][0]
-        v = block_vars(nx, ny, nz, steps, mat="concrete")
+        v = block_vars(nx, ny, nz, steps, mat="concrete", init="checker")
         res = interleave(R, [("x", lambda: R.run(R.lmp, inp, v, tag="block"))], a.repeat)["x"]
-        R.record("block%dd" % dim, "dsph", "concrete", "built-in", dim, 1, res, last_run, "SANITY")
+        R.record("block%dd" % dim, "dsph", "concrete checker", "built-in", dim, 1, res, last_run, "SANITY")
 
 
 def case_damage(R):
@@ -249,10 +306,10 @@ def case_damage(R):
     inp = os.path.join(HERE, "in.block_bench")
     steps = 200 if a.quick else 2000
     R.small("dsph", 2, 1, R.lmp, inp, block_vars(0, 0, 0, 10, mat="concrete"))
-    cfg = [(m, (lambda m=m: R.run(R.lmp, inp, block_vars(100, 60, 0, steps, mat=m), tag="damage")))
+    cfg = [(m, (lambda m=m: R.run(R.lmp, inp, block_vars(100, 60, 0, steps, mat=m, init="checker"), tag="damage")))
            for m in ("basalt", "concrete")]
     res = interleave(R, cfg, a.repeat)
-    rows = {m: R.record("damage", "dsph", m, "built-in", 2, 1, res[m], last_run, "SANITY") for m in res}
+    rows = {m: R.record("damage", "dsph", m + " checker", "built-in", 2, 1, res[m], last_run, "SANITY") for m in res}
     r = float(rows["concrete"]["us_per_pstep"]) / float(rows["basalt"]["us_per_pstep"])
     print("  damage: concrete (Grady-Kipp) / basalt (no damage work) = %.3f per particle-step" % r)
     R.summary.append("damage on/off (concrete/basalt, 6e3 2D): %.3f" % r)
@@ -320,7 +377,7 @@ def case_parallel(R):
     w = {}
     for label in res:
         code, n = label.split()
-        row = R.record("parallel", code, "%s rank%s" % (n, "s" if n != "1" else ""), "plugin", 2, int(n),
+        row = R.record("parallel", code, "sine %s rank%s" % (n, "s" if n != "1" else ""), "plugin", 2, int(n),
                        res[label], last_run, "SANITY")
         w[label] = float(row["wall_s"])
     for code in ("dsph", "ulsph"):
@@ -345,17 +402,21 @@ def case_anchors(R):
         R.small(c, 2, 1, R.plmp, ins[c], vs[c])
     cfg = [(c, (lambda c=c: R.run(R.plmp, ins[c], vs[c], tag="anchor"))) for c in ins]
     res = interleave(R, cfg, a.repeat)
-    us = {}
+    us, cu = {}, {}
     for c in ins:
-        row = R.record("anchors", c, "concrete", "plugin", 2, 1, res[c], last_run, "SANITY")
+        row = R.record("anchors", c, "concrete sine", "plugin", 2, 1, res[c], last_run, "SANITY")
         us[c] = float(row["us_per_pstep"])
+        cu[c] = float(row["cpu_us_per_pstep"] or row["us_per_pstep"])
     # per-round ratios show the spread of the interleaved pairs
     for c in ("ulsph", "tlsph"):
         rr = [last_run(x[0])["loop"] / last_run(y[0])["loop"] for x, y in zip(res[c], res["dsph"])]
-        print("  anchors: t_%s / t_dsph = %.2f per particle-step (rounds: %s); vs dsph artstress off: %.2f"
-              % (c, us[c] / us["dsph"], " ".join("%.2f" % x for x in rr), us[c] / us["dsph_noart"]))
-        R.summary.append("t_%s / t_dsph per particle-step (6e3 2D, same binary): %.2f (%.2f vs artstress off)"
-                         % (c, us[c] / us["dsph"], us[c] / us["dsph_noart"]))
+        print("  anchors: t_%s / t_dsph = %.2f per particle-step (rounds: %s; CPU time: %.2f); "
+              "vs dsph artstress off: %.2f (CPU time: %.2f)"
+              % (c, us[c] / us["dsph"], " ".join("%.2f" % x for x in rr), cu[c] / cu["dsph"],
+                 us[c] / us["dsph_noart"], cu[c] / cu["dsph_noart"]))
+        R.summary.append("t_%s / t_dsph per particle-step (6e3 2D, same binary): %.2f (%.2f vs artstress off); "
+                         "CPU time %.2f (%.2f)" % (c, us[c] / us["dsph"], us[c] / us["dsph_noart"],
+                                                   cu[c] / cu["dsph"], cu[c] / cu["dsph_noart"]))
 
 
 # ---- plot --------------------------------------------------------------------
@@ -366,12 +427,26 @@ def read_csv(path):
     return list(csv.DictReader(lines))
 
 
+def table(csv_path):
+    """The CSV as a Markdown table (as in bench/README.md)."""
+    rows = read_csv(csv_path)
+    print("| case | code | variant | N | dim | steps | ranks | neighs (half list) | wall µs/particle-step "
+          "| CPU use % | CPU µs/particle-step | peak RSS MB | RSS B/particle |")
+    print("| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for r in rows:
+        print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f | %s |"
+              % (r["case"], r["code"], r["variant"], r["N"], r["dim"], r["steps"], r["ranks"], r["neighs_half"],
+                 "%.3f" % float(r["us_per_pstep"]), "%.0f" % float(r["cpu_pct"]) if r["cpu_pct"] else "",
+                 "%.3f" % float(r["cpu_us_per_pstep"]) if r.get("cpu_us_per_pstep") else "",
+                 int(r["rss_kB"]) / 1024.0, r["rss_B_per_particle"]))
+
+
 def plot(csv_path, png):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     rows = read_csv(csv_path)
-    fig, ax = plt.subplots(figsize=(9.0, 4.8), dpi=130)
+    fig, ax = plt.subplots(figsize=(8.0, 6.2), dpi=130)
     styles = {2: ("tab:blue", "o", "2D block (plane strain)"), 3: ("tab:red", "s", "3D block")}
     for dim in (2, 3):
         sel = sorted((r for r in rows if r["case"] == "block%dd" % dim), key=lambda r: int(r["N"]))
@@ -386,13 +461,13 @@ def plot(csv_path, png):
         c, m, lab = styles[dim]
         nb = statistics.median(2 * float(r["neighs_half"]) for r in sel)
         ax.errorbar(N, us, yerr=[lo, hi], color=c, marker=m, capsize=3,
-                    label="dsph/solid, %s,\n%.0f neighbours per particle (median)" % (lab, nb))
+                    label="dsph/solid, %s, density checkerboard start,\n%.0f neighbours per particle (median)" % (lab, nb))
         for n, u in zip(N, us):
             ax.annotate("%.2f" % u, (n, u), textcoords="offset points", xytext=(6, 6), fontsize=8, color=c)
     anch = [r for r in rows if r["case"] == "anchors"]
-    marks = {"ulsph": ("tab:green", "^", "smd/ulsph (MACHDYN), 2D"),
-             "tlsph": ("tab:purple", "v", "smd/tlsph (MACHDYN), 2D"),
-             "dsph": ("tab:blue", "x", "dsph/solid as plugin, same binary, 2D")}
+    marks = {"ulsph": ("tab:green", "^", "anchor: smd/ulsph (MACHDYN)"),
+             "tlsph": ("tab:purple", "v", "anchor: smd/tlsph (MACHDYN)"),
+             "dsph": ("tab:blue", "x", "anchor: dsph/solid (plugin)\n(anchors: one executable, 2D, sine start)")}
     for code, (c, m, lab) in marks.items():
         for r in anch:
             if r["code"] == code:
@@ -409,7 +484,7 @@ def plot(csv_path, png):
     ax.set_ylabel("wall time per particle-step [µs]")
     ax.set_title("Cost per particle and time step, 1 core\n(median of repeats, bars: min-max)", fontsize=11)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, frameon=False)
     fig.tight_layout()
     fig.savefig(png)
     print("wrote", png)
@@ -431,16 +506,22 @@ def main():
     ap.add_argument("--plugin-so", default=os.path.join(REPO, "build", "dsphplugin.so"), help="DAMAGE-SPH plugin (default build/dsphplugin.so)")
     ap.add_argument("--mpirun", default="mpirun", help="MPI launcher for the 2-rank runs (Open MPI options used)")
     ap.add_argument("--plot", metavar="CSV", help="only draw the scaling plot from CSV")
+    ap.add_argument("--table", metavar="CSV", help="only print CSV as a Markdown table")
     ap.add_argument("--png", default=os.path.join(HERE, "scaling.png"), help="plot file (default bench/scaling.png)")
     ap.add_argument("--min-cpu", type=float, default=90.0,
                     help="rerun a run whose LAMMPS '%% CPU use' is below this (the core was shared; default 90)")
     ap.add_argument("--retries", type=int, default=2, help="reruns at most per run for --min-cpu (default 2)")
+    ap.add_argument("--wait-idle", type=float, default=0.0,
+                    help="before each run wait up to this many s for enough idle cores (/proc/stat; default 0: no wait)")
     ap.add_argument("--note", default="", help="text for the header (e.g. which source the binaries were built from)")
     ap.add_argument("--keep-logs", action="store_true", help="keep the LAMMPS logs (in the temporary folder, printed)")
     ap.add_argument("-v", "--verbose", action="store_true", help="print each command")
     a = ap.parse_args()
     if a.plot:
         plot(a.plot, a.png)
+        return 0
+    if a.table:
+        table(a.table)
         return 0
     if a.repeat is None:
         a.repeat = 1 if a.quick else 3
@@ -449,6 +530,14 @@ def main():
     if bad:
         ap.error("unknown case(s) %s; choose from %s" % (",".join(bad), ",".join(ALL_CASES)))
 
+    def on_term(*_):   # stop the LAMMPS run and clean up the temporary folder when killed
+        if CHILD[0] is not None:
+            try:
+                os.kill(CHILD[0], signal.SIGTERM)
+            except OSError:
+                pass
+        sys.exit(143)
+    signal.signal(signal.SIGTERM, on_term)
     tmp = tempfile.mkdtemp(prefix="dsph-bench-")
     R = Runner(a, tmp)
     R.summary = []
@@ -477,10 +566,10 @@ def main():
         "host: %d cores; uptime: %s" % (os.cpu_count() or 0, load),
         "load average %.2f %.2f %.2f%s" % (loadavg + ("  (> 1: the machine was shared, timings noisy)" if loadavg[0] > 1 else "",)),
         "repository: commit %s%s" % (commit, " with src/ modified" if dirty else ""),
-        "built-in: %s (copied, sha256 %s)" % (a.lmp, sha(R.lmp)),
-        "plugin: %s + %s (sha256 %s)" % (a.plugin_lmp, a.plugin_so, sha(R.so) if R.so else "-"),
-        "cases: %s; repeats %d%s; runs below %.0f%% CPU use rerun up to %d times"
-        % (",".join(cases), a.repeat, "; quick" if a.quick else "", a.min_cpu, a.retries),
+        "built-in: %s (copied, sha256 %s)" % (show(a.lmp), sha(R.lmp)),
+        "plugin: %s + %s (copied, sha256 %s)" % (show(a.plugin_lmp), show(a.plugin_so), sha(R.so) if R.so else "-"),
+        "cases: %s; repeats %d%s; runs below %.0f%% CPU use rerun up to %d times; wait for idle cores up to %.0f s"
+        % (",".join(cases), a.repeat, "; quick" if a.quick else "", a.min_cpu, a.retries, a.wait_idle),
     ]
     if a.note:
         head.append("note: " + a.note)
@@ -513,8 +602,8 @@ def run_cases(a, R, cases, head, tmp):
     with open(a.csv, "w", newline="") as f:
         for h in head:
             f.write("# " + h + "\n")
-        f.write("# load average at the end %.2f %.2f %.2f; harness time %.0f s; %d runs, %d rerun for low CPU use\n"
-                % (loadavg2 + (el, R.count, R.retried)))
+        f.write("# load average at the end %.2f %.2f %.2f; harness time %.0f s (%.0f s waiting for idle cores); "
+                "%d runs, %d rerun for low CPU use\n" % (loadavg2 + (el, R.waited, R.count, R.retried)))
         for k, d in CSV_COLUMNS:
             f.write("# %s: %s\n" % (k, d))
         w = csv.DictWriter(f, fieldnames=[k for k, _ in CSV_COLUMNS])
@@ -524,8 +613,8 @@ def run_cases(a, R, cases, head, tmp):
     print("== summary")
     for s in R.summary:
         print("  " + s)
-    print("# harness time %.0f s; %d runs, %d rerun for low CPU use; load average at the end %.2f %.2f %.2f; wrote %s"
-          % ((el, R.count, R.retried) + loadavg2 + (a.csv,)))
+    print("# harness time %.0f s (%.0f s waiting for idle cores); %d runs, %d rerun for low CPU use; "
+          "load average at the end %.2f %.2f %.2f; wrote %s" % ((el, R.waited, R.count, R.retried) + loadavg2 + (a.csv,)))
     return 0
 
 
