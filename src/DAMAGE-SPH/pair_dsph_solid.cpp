@@ -66,7 +66,7 @@ inline void add_outer(double *M, double c, double ax, double ay, double az, doub
 PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     Pair(lmp), dx(0.0), hfac(1.25), h(0.0), cut_global(0.0),
     kernel_type(DSPH::KernelType::CubicSpline), visc_alpha(1.0), visc_beta(1.0), art_eps(0.3),
-    art_n(4), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
+    art_n(4), art_dissipative(0), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
     nsingular(0), singular_warned(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
     art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), bcorr(nullptr), amat(nullptr),
     dmg_rate(nullptr), xhalf(nullptr), pmass(nullptr),
@@ -117,7 +117,7 @@ void PairDSPHSolid::settings(int narg, char **arg)
   if (narg < 1)
     error->all(FLERR, "Illegal pair_style dsph/solid command: expected 'pair_style dsph/solid "
                       "dx [hfac eta] [kernel cubic|wendland] [visc alpha beta|off] "
-                      "[artstress eps n|off] [vgrad plain|corrected] [formulation plain|corrected] "
+                      "[artstress eps n [standard|dissipative]|off] [vgrad plain|corrected] [formulation plain|corrected] "
                       "[neigh half|full] [flaws seed|off]'");
   const char *cmd = "Pair style dsph/solid";
   dx = DSPHArgs::number(error, FLERR, cmd, "dx", arg[0]);
@@ -184,6 +184,12 @@ void PairDSPHSolid::settings(int narg, char **arg)
         if (art_n < 1 || art_n > 12)
           error->all(FLERR, "Pair style dsph/solid: artstress exponent n must be 1..12, got {}", art_n);
         iarg += 3;
+        // optional form; no other keyword has these names
+        art_dissipative = 0;
+        if (iarg < narg && (strcmp(arg[iarg], "standard") == 0 || strcmp(arg[iarg], "dissipative") == 0)) {
+          art_dissipative = (strcmp(arg[iarg], "dissipative") == 0) ? 1 : 0;
+          ++iarg;
+        }
       }
     } else if (kw == "vgrad") {
       vgrad_correct = one_of("plain", "corrected");
@@ -665,7 +671,9 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
   particle_stresses(atom->nlocal + atom->nghost);
 
   const bool visc = (visc_alpha > 0.0 || visc_beta > 0.0);
-  if (visc) {
+  // fvisc holds the forces whose work is booked as dissipation
+  const bool book = visc || (art_eps > 0.0 && art_dissipative);
+  if (book) {
     const int nall = atom->nlocal + atom->nghost;
     for (int i = 0; i < nall; ++i) fvisc[i][0] = fvisc[i][1] = fvisc[i][2] = 0.0;
   }
@@ -673,7 +681,7 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
     forces_dim<Shape, 2>(visc);
   else
     forces_dim<Shape, 3>(visc);
-  if (visc && force->newton_pair && !full_list) {
+  if (book && force->newton_pair && !full_list) {
     reverse_stage = REVERSE_VISC;
     DSPHCompat::reverse_comm(comm, this);
   }
@@ -692,7 +700,7 @@ template <class Shape, int DIM> void PairDSPHSolid::forces_dim(bool visc)
 
 double PairDSPHSolid::viscous_power(double **v) const
 {
-  if (visc_alpha <= 0.0 && visc_beta <= 0.0) return 0.0;
+  if (visc_alpha <= 0.0 && visc_beta <= 0.0 && !(art_eps > 0.0 && art_dissipative)) return 0.0;
   double p = 0.0;
   int *type = atom->type;
   for (int i = 0; i < atom->nlocal; ++i)
@@ -879,6 +887,7 @@ void PairDSPHSolid::eval_forces()
   const double cutsq_global = cut_global * cut_global;
   const double inv_w_dx = 1.0 / kernel.w(dx);
   const int artn = art_n;
+  const bool art_diss = ART && art_dissipative;
   const bool tally = vflag_either;
 
   const int inum = list->inum;
@@ -962,13 +971,43 @@ void PairDSPHSolid::eval_forces()
       if (art_pair) {
         const double fn = DSPH::int_power(w * inv_w_dx, artn);
         const double *rj = art[j];
-        txx += (ri[0] + rj[0]) * fn;
-        tyy += (ri[1] + rj[1]) * fn;
-        txy += (ri[3] + rj[3]) * fn;
-        if (DIM == 3) {
-          tzz += (ri[2] + rj[2]) * fn;
-          txz += (ri[4] + rj[4]) * fn;
-          tyz += (ri[5] + rj[5]) * fn;
+        const double axx = (ri[0] + rj[0]) * fn, ayy = (ri[1] + rj[1]) * fn, axy = (ri[3] + rj[3]) * fn;
+        const double azz = (DIM == 3) ? (ri[2] + rj[2]) * fn : 0.0;
+        const double axz = (DIM == 3) ? (ri[4] + rj[4]) * fn : 0.0;
+        const double ayz = (DIM == 3) ? (ri[5] + rj[5]) * fn : 0.0;
+        bool keep = true;
+        if (art_diss) {
+          // dissipative form: the pair force acts only while its power on
+          // the relative (half-step) velocity is <= 0, so it can only resist
+          // relative motion and never adds energy; its work is booked with
+          // the viscous forces
+          const double c = mi * mj;
+          const double fax = c * (axx * gx + axy * gy + axz * gz);
+          const double fay = c * (axy * gx + ayy * gy + ayz * gz);
+          const double faz = (DIM == 3) ? c * (axz * gx + ayz * gy + azz * gz) : 0.0;
+          const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
+          const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
+          keep = fax * dvx + fay * dvy + ((DIM == 3) ? faz * dvz : 0.0) <= 0.0;
+          if (keep) {
+            fvisc[i][0] += fax;
+            fvisc[i][1] += fay;
+            if (DIM == 3) fvisc[i][2] += faz;
+            if (jown) {
+              fvisc[j][0] -= fax;
+              fvisc[j][1] -= fay;
+              if (DIM == 3) fvisc[j][2] -= faz;
+            }
+          }
+        }
+        if (keep) {
+          txx += axx;
+          tyy += ayy;
+          txy += axy;
+          if (DIM == 3) {
+            tzz += azz;
+            txz += axz;
+            tyz += ayz;
+          }
         }
       }
       const double mm = mi * mj;

@@ -54,8 +54,9 @@ class PairDSPHSolid : public Pair {
   double smoothing_length() const { return h; }
   double particle_spacing() const { return dx; }
   bool artificial_stress_on() const { return art_eps > 0.0; }
-  // rate at which artificial viscosity removes energy, -sum_i F_visc,i . v_i
-  // over this rank's particles, with the viscous forces of the last compute
+  // rate at which artificial viscosity (and the dissipative artificial
+  // stress) removes energy, -sum_i F_visc,i . v_i over this rank's
+  // particles, with the forces of the last compute
   double viscous_power(double **v) const;
 
  protected:
@@ -65,6 +66,7 @@ class PairDSPHSolid : public Pair {
   double visc_alpha, visc_beta;
   double art_eps;
   int art_n;
+  int art_dissipative;    // keep an artificial-stress pair force only where it does no positive work
   int flaws;
   int full_list;    // full neighbour list: each pair twice, no reverse communication
   int vgrad_correct;    // velocity gradient times the inverse kernel moment (exact for linear v)
@@ -83,7 +85,7 @@ class PairDSPHSolid : public Pair {
   double **art;         // artificial stress tensor R (in-plane in 2D)
   double **vgrad;       // velocity gradient, row major 3x3
   double **vmoment;     // kernel moment sum V_j (x_j - x_i) (x) grad_i W, row major 3x3
-  double **fvisc;       // artificial-viscosity part of the force
+  double **fvisc;       // artificial-viscosity (and dissipative artificial-stress) part of the force
   double **bcorr;       // formulation corrected: C = B^-T at the force positions (identity if singular)
   double **amat;        // formulation corrected: sigma C (damaged total stress), row major 3x3
   double *dmg_rate;     // d(D^1/3)/dt of the advanced state
