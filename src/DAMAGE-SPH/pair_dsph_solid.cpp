@@ -66,7 +66,7 @@ inline void add_outer(double *M, double c, double ax, double ay, double az, doub
 PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     Pair(lmp), dx(0.0), hfac(1.25), h(0.0), cut_global(0.0),
     kernel_type(DSPH::KernelType::CubicSpline), visc_alpha(1.0), visc_beta(1.0), art_eps(0.3),
-    art_n(4), art_dissipative(0), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
+    art_n(4), art_mode(ART_STANDARD), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
     nsingular(0), singular_warned(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
     art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), bcorr(nullptr), amat(nullptr),
     dmg_rate(nullptr), xhalf(nullptr), pmass(nullptr),
@@ -117,7 +117,7 @@ void PairDSPHSolid::settings(int narg, char **arg)
   if (narg < 1)
     error->all(FLERR, "Illegal pair_style dsph/solid command: expected 'pair_style dsph/solid "
                       "dx [hfac eta] [kernel cubic|wendland] [visc alpha beta|off] "
-                      "[artstress eps n [standard|dissipative]|off] [vgrad plain|corrected] [formulation plain|corrected] "
+                      "[artstress eps n [standard|dissipative|shifted]|off] [vgrad plain|corrected] [formulation plain|corrected] "
                       "[neigh half|full] [flaws seed|off]'");
   const char *cmd = "Pair style dsph/solid";
   dx = DSPHArgs::number(error, FLERR, cmd, "dx", arg[0]);
@@ -185,10 +185,12 @@ void PairDSPHSolid::settings(int narg, char **arg)
           error->all(FLERR, "Pair style dsph/solid: artstress exponent n must be 1..12, got {}", art_n);
         iarg += 3;
         // optional form; no other keyword has these names
-        art_dissipative = 0;
-        if (iarg < narg && (strcmp(arg[iarg], "standard") == 0 || strcmp(arg[iarg], "dissipative") == 0)) {
-          art_dissipative = (strcmp(arg[iarg], "dissipative") == 0) ? 1 : 0;
-          ++iarg;
+        art_mode = ART_STANDARD;
+        if (iarg < narg) {
+          const std::string form = arg[iarg];
+          if (form == "dissipative") art_mode = ART_DISSIPATIVE;
+          else if (form == "shifted") art_mode = ART_SHIFTED;
+          if (form == "standard" || form == "dissipative" || form == "shifted") ++iarg;
         }
       }
     } else if (kw == "vgrad") {
@@ -672,7 +674,7 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
 
   const bool visc = (visc_alpha > 0.0 || visc_beta > 0.0);
   // fvisc holds the forces whose work is booked as dissipation
-  const bool book = visc || (art_eps > 0.0 && art_dissipative);
+  const bool book = visc || (art_eps > 0.0 && art_mode == ART_DISSIPATIVE);
   if (book) {
     const int nall = atom->nlocal + atom->nghost;
     for (int i = 0; i < nall; ++i) fvisc[i][0] = fvisc[i][1] = fvisc[i][2] = 0.0;
@@ -700,7 +702,7 @@ template <class Shape, int DIM> void PairDSPHSolid::forces_dim(bool visc)
 
 double PairDSPHSolid::viscous_power(double **v) const
 {
-  if (visc_alpha <= 0.0 && visc_beta <= 0.0 && !(art_eps > 0.0 && art_dissipative)) return 0.0;
+  if (visc_alpha <= 0.0 && visc_beta <= 0.0 && !(art_eps > 0.0 && art_mode == ART_DISSIPATIVE)) return 0.0;
   double p = 0.0;
   int *type = atom->type;
   for (int i = 0; i < atom->nlocal; ++i)
@@ -887,7 +889,8 @@ void PairDSPHSolid::eval_forces()
   const double cutsq_global = cut_global * cut_global;
   const double inv_w_dx = 1.0 / kernel.w(dx);
   const int artn = art_n;
-  const bool art_diss = ART && art_dissipative;
+  const bool art_diss = ART && art_mode == ART_DISSIPATIVE;
+  const bool art_shift = ART && art_mode == ART_SHIFTED;
   const bool tally = vflag_either;
 
   const int inum = list->inum;
@@ -969,7 +972,15 @@ void PairDSPHSolid::eval_forces()
         }
       }
       if (art_pair) {
-        const double fn = DSPH::int_power(w * inv_w_dx, artn);
+        double fn = DSPH::int_power(w * inv_w_dx, artn);
+        if (art_shift) {
+          // shifted form: less its value at the pair's mean spacing, so a
+          // smoothly strained lattice feels almost none of it and only
+          // pairs closer than their neighbourhood are pushed apart
+          const double dens = 0.5 * (rhoi / materials[pmat[i]].rho0 + rho[j] / materials[pmat[j]].rho0);
+          const double dref = dx / ((DIM == 3) ? std::cbrt(dens) : std::sqrt(dens));
+          fn = std::max(0.0, fn - DSPH::int_power(kernel.w(dref) * inv_w_dx, artn));
+        }
         const double *rj = art[j];
         const double axx = (ri[0] + rj[0]) * fn, ayy = (ri[1] + rj[1]) * fn, axy = (ri[3] + rj[3]) * fn;
         const double azz = (DIM == 3) ? (ri[2] + rj[2]) * fn : 0.0;

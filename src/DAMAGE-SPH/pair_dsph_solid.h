@@ -54,6 +54,7 @@ class PairDSPHSolid : public Pair {
   double smoothing_length() const { return h; }
   double particle_spacing() const { return dx; }
   bool artificial_stress_on() const { return art_eps > 0.0; }
+  enum { ART_STANDARD, ART_DISSIPATIVE, ART_SHIFTED };
   // rate at which artificial viscosity (and the dissipative artificial
   // stress) removes energy, -sum_i F_visc,i . v_i over this rank's
   // particles, with the forces of the last compute
@@ -66,7 +67,7 @@ class PairDSPHSolid : public Pair {
   double visc_alpha, visc_beta;
   double art_eps;
   int art_n;
-  int art_dissipative;    // keep an artificial-stress pair force only where it does no positive work
+  int art_mode;    // ART_STANDARD, ART_DISSIPATIVE or ART_SHIFTED (see the pair-style page)
   int flaws;
   int full_list;    // full neighbour list: each pair twice, no reverse communication
   int vgrad_correct;    // velocity gradient times the inverse kernel moment (exact for linear v)
