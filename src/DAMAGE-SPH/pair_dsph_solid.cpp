@@ -218,7 +218,8 @@ void PairDSPHSolid::settings(int narg, char **arg)
     } else
       error->all(FLERR,
                  "Pair style dsph/solid: unknown keyword '{}' (allowed: hfac, kernel, visc, "
-                 "artstress, vgrad, formulation, neigh, flaws)", kw);
+                 "artstress, vgrad, formulation, neigh, flaws; after artstress eps n the form "
+                 "standard, dissipative or shifted)", kw);
   }
   // the corrected formulation is built on the corrected velocity gradient
   if (form_corrected && vgrad_given == 0)
