@@ -76,6 +76,25 @@ inline double artificial_stress_factor(double w, double w_dx, int n)
   return int_power(w / w_dx, n);
 }
 
+// Shifted form: the lattice spacing a particle's density implies,
+// dx (rho0/rho)^(1/dim) for a uniformly strained lattice of spacing dx.
+inline double artificial_stress_mean_spacing(double dx, double rho_over_rho0, int dim)
+{
+  if (dim == 3) return dx / std::cbrt(rho_over_rho0);
+  if (dim == 2) return dx / std::sqrt(rho_over_rho0);
+  return dx / rho_over_rho0;
+}
+
+// f^n less its value at the pair's mean spacing, f_ref^n (the mean of the two
+// particles' (W(d_mean)/W(dx))^n), never negative: a smoothly strained
+// lattice gets almost no artificial stress (hence almost no work by it),
+// a pair closer than its neighbourhood is pushed apart as by f^n itself.
+inline double artificial_stress_factor_shifted(double fn, double fref_a, double fref_b)
+{
+  const double f = fn - 0.5 * (fref_a + fref_b);
+  return f > 0.0 ? f : 0.0;
+}
+
 }    // namespace DSPH
 
 #endif

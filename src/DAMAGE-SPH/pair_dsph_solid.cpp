@@ -70,7 +70,7 @@ PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     nsingular(0), singular_warned(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
     art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), bcorr(nullptr), amat(nullptr),
     dmg_rate(nullptr), xhalf(nullptr), pmass(nullptr),
-    pvol(nullptr), art_active(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0), reverse_stage(0),
+    pvol(nullptr), art_active(nullptr), art_fref(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0), reverse_stage(0),
     rates_fresh(false)
 {
   single_enable = 0;
@@ -372,6 +372,7 @@ void PairDSPHSolid::destroy_work()
   memory->destroy(pmass);
   memory->destroy(pvol);
   memory->destroy(art_active);
+  memory->destroy(art_fref);
   memory->destroy(pmat);
   memory->destroy(pcL);
   memory->destroy(sig_rho2);
@@ -394,6 +395,7 @@ void PairDSPHSolid::grow_work(int n)
   memory->create(pmass, nmax, "pair:pmass");
   memory->create(pvol, nmax, "pair:pvol");
   memory->create(art_active, nmax, "pair:art_active");
+  memory->create(art_fref, nmax, "pair:art_fref");
   memory->create(vmoment, nmax, 9, "pair:vmoment");
   memory->create(fvisc, nmax, 3, "pair:fvisc");
   if (form_corrected) {
@@ -672,6 +674,18 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
     DSPHCompat::forward_comm(comm, this);
   }
   particle_stresses(atom->nlocal + atom->nghost);
+  if (art_eps > 0.0 && art_mode == ART_SHIFTED) {
+    // per particle (owned and ghost) f^n at the spacing its density implies
+    const DSPH::Kernel<Shape> kernel(domain->dimension, h);
+    const double w_dx = kernel.w(dx);
+    double *rho = state.scalar(RHO);
+    for (int i = 0; i < atom->nlocal + atom->nghost; ++i) {
+      if (pmat[i] < 0) continue;
+      const double d = DSPH::artificial_stress_mean_spacing(dx, rho[i] / materials[pmat[i]].rho0,
+                                                            domain->dimension);
+      art_fref[i] = DSPH::artificial_stress_factor(kernel.w(d), w_dx, art_n);
+    }
+  }
 
   const bool visc = (visc_alpha > 0.0 || visc_beta > 0.0);
   // fvisc holds the forces whose work is booked as dissipation
@@ -974,14 +988,10 @@ void PairDSPHSolid::eval_forces()
       }
       if (art_pair) {
         double fn = DSPH::int_power(w * inv_w_dx, artn);
-        if (art_shift) {
-          // shifted form: less its value at the pair's mean spacing, so a
-          // smoothly strained lattice feels almost none of it and only
-          // pairs closer than their neighbourhood are pushed apart
-          const double dens = 0.5 * (rhoi / materials[pmat[i]].rho0 + rho[j] / materials[pmat[j]].rho0);
-          const double dref = dx / ((DIM == 3) ? std::cbrt(dens) : std::sqrt(dens));
-          fn = std::max(0.0, fn - DSPH::int_power(kernel.w(dref) * inv_w_dx, artn));
-        }
+        // shifted form: less its value at the pair's mean spacing, so a
+        // smoothly strained lattice feels almost none of it and only pairs
+        // closer than their neighbourhood are pushed apart
+        if (art_shift) fn = DSPH::artificial_stress_factor_shifted(fn, art_fref[i], art_fref[j]);
         const double *rj = art[j];
         const double axx = (ri[0] + rj[0]) * fn, ayy = (ri[1] + rj[1]) * fn, axy = (ri[3] + rj[3]) * fn;
         const double azz = (DIM == 3) ? (ri[2] + rj[2]) * fn : 0.0;
@@ -1179,7 +1189,7 @@ void PairDSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 double PairDSPHSolid::memory_usage()
 {
   // sig_rho2, art (6 each), vgrad, vmoment (9 each), fvisc, xhalf (3 each),
-  // dmg_rate, pmass, pvol, pcL; art_active, pmat; formulation corrected:
-  // bcorr, amat (9 each)
-  return (double) nmax * ((41 + (bcorr ? 18 : 0)) * sizeof(double) + 2 * sizeof(int));
+  // dmg_rate, pmass, pvol, pcL, art_fref; art_active, pmat; formulation
+  // corrected: bcorr, amat (9 each)
+  return (double) nmax * ((42 + (bcorr ? 18 : 0)) * sizeof(double) + 2 * sizeof(int));
 }

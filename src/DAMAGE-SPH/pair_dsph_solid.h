@@ -95,6 +95,7 @@ class PairDSPHSolid : public Pair {
   double *pmass;        // mass
   double *pvol;         // m / rho (rate pass)
   int *art_active;      // artificial stress R != 0 (under tension)
+  double *art_fref;     // artstress shifted: (W(mean spacing)/W(dx))^n of the state
   int *pmat;            // material index (map of the type), -1 for none
   double *pcL;          // longitudinal sound speed of the material
   std::vector<double> mat_cL;    // per material

@@ -150,3 +150,32 @@ TEST(ArtificialStress, FactorIsIntegerPower)
   EXPECT_EQ(artificial_stress_factor(3.0, 3.0, 4), 1.0);    // f = 1 at r = dx
   EXPECT_EQ(artificial_stress_factor(0.0, 3.0, 4), 0.0);    // vanishes at the support edge
 }
+
+TEST(ArtificialStress, MeanSpacingOfUniformStrain)
+{
+  // a lattice of spacing dx stretched uniformly by s in every direction has
+  // rho/rho0 = s^-dim and spacing s dx
+  const double dx = 0.01;
+  for (int dim = 1; dim <= 3; ++dim)
+    for (double s : {0.9, 1.0, 1.05}) {
+      const double ratio = std::pow(s, -dim);
+      EXPECT_NEAR(artificial_stress_mean_spacing(dx, ratio, dim), s * dx, 1e-15) << dim << " " << s;
+    }
+}
+
+TEST(ArtificialStress, ShiftedFactor)
+{
+  const int n = 4;
+  const double wdx = 1.0, wref = 0.9;    // stretched: the mean spacing is beyond dx
+  const double fref = artificial_stress_factor(wref, wdx, n);
+  // a pair at the mean spacing gets nothing, farther apart nothing, closer a
+  // repulsion that differs from the standard f^n only by the constant fref
+  EXPECT_EQ(artificial_stress_factor_shifted(artificial_stress_factor(wref, wdx, n), fref, fref), 0.0);
+  EXPECT_EQ(artificial_stress_factor_shifted(artificial_stress_factor(0.8, wdx, n), fref, fref), 0.0);
+  const double fclose = artificial_stress_factor(1.6, wdx, n);
+  EXPECT_NEAR(artificial_stress_factor_shifted(fclose, fref, fref), fclose - fref, 1e-15);
+  // the pair uses the mean of the two references
+  EXPECT_NEAR(artificial_stress_factor_shifted(fclose, 0.2, 0.6), fclose - 0.4, 1e-15);
+  // vanishing references (very dilute): the standard factor
+  EXPECT_EQ(artificial_stress_factor_shifted(fclose, 0.0, 0.0), fclose);
+}
