@@ -5,7 +5,8 @@
 //              sigma_d (tensile principal values scaled by 1 - D), with
 //              psi = P_d^2/(2K) + S_d:S_d/(4G); undamaged: P = K (rho/rho0 - 1), S
 //   [3] PE   = - sum_fixgravity sum_{g and fix group} m g.(x_unwrapped - origin)
-//   [4] Ediss: energy dissipated by artificial viscosity (whole system,
+//   [4] Ediss: energy dissipated by artificial viscosity and the dissipative
+//              artificial stress (whole system,
 //              from fix dsph/integrate)
 //   [5] Wground: sum of compute_scalar() of all fix dsph/ground
 //   [6] Dfrac = sum_g V0 D / sum_g V0

@@ -1,0 +1,50 @@
+#!/usr/bin/python3
+"""Final states of two colliding-ring runs side by side (examples/rings).
+
+  cd examples/rings
+  ../../build/lmp -in in.rings -var art "0.3 4" -log none && mv rings_art.data rings_standard.data
+  ../../build/lmp -in in.rings -var art "0.6 4 shifted" -log none && mv rings_art.data rings_shifted.data
+  /usr/bin/python3 ../../tools/plot_rings_artstress.py rings_standard.data "artstress 0.3 4 (standard)" \\
+      rings_shifted.data "artstress 0.6 4 shifted" ../../doc/validation/img/rings_artstress_shifted.png
+"""
+import sys
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+
+def load(path):
+    """id type x y of the Atoms section of a write_data file (atom style atomic)."""
+    lines = open(path).read().splitlines()
+    i = [k for k, l in enumerate(lines) if l.startswith("Atoms")][0] + 2
+    rows = []
+    for l in lines[i:]:
+        if not l.strip():
+            break
+        rows.append([float(x) for x in l.split()[:4]])
+    return np.array(rows)
+
+
+def main(f1, t1, f2, t2, out):
+    fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
+    for a, f, t in ((ax[0], f1, t1), (ax[1], f2, t2)):
+        d = load(f)
+        for typ, c, lab in ((1, "tab:red", "ring 1"), (2, "tab:green", "ring 2")):
+            s = d[d[:, 1] == typ]
+            a.scatter(s[:, 2] * 100, s[:, 3] * 100, s=1.5, c=c, label=lab, linewidths=0)
+        a.set_aspect("equal")
+        a.set_title(t, fontsize=10)
+        a.set_xlabel("x [cm]")
+    ax[0].set_ylabel("y [cm]")
+    h, l = ax[1].get_legend_handles_labels()
+    fig.legend(h, l, loc="upper right", ncol=2, markerscale=6, fontsize=9)
+    fig.suptitle("Colliding rings, final state", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 6:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
