@@ -706,7 +706,9 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
 
 template <class Shape, int DIM> void PairDSPHSolid::forces_dim(bool visc)
 {
-  const bool artflag = art_eps > 0.0;
+  // 0: no artificial stress, 1: standard, 2: dissipative or shifted (the
+  // standard pair loop stays free of their per-pair tests)
+  const int artflag = (art_eps > 0.0) ? ((art_mode == ART_STANDARD) ? 1 : 2) : 0;
   if (full_list)
     forces_for<Shape, DIM, 0, 1>(visc, artflag);
   else if (force->newton_pair)
@@ -726,20 +728,20 @@ double PairDSPHSolid::viscous_power(double **v) const
 }
 
 template <class Shape, int DIM, int NEWTON, int FULL>
-void PairDSPHSolid::forces_for(bool visc, bool artflag)
+void PairDSPHSolid::forces_for(bool visc, int artflag)
 {
   if (form_corrected) {
     if (visc) {
-      if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 1>();
+      if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 1>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 1, 2, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 1>();
     } else {
-      if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 1>();
+      if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 1>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 0, 2, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 1>();
     }
     return;
   }
   if (visc) {
-    if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 0>();
+    if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 0>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 1, 2, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 0>();
   } else {
-    if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 0>();
+    if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 0>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 0, 2, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 0>();
   }
 }
 
@@ -904,8 +906,8 @@ void PairDSPHSolid::eval_forces()
   const double cutsq_global = cut_global * cut_global;
   const double inv_w_dx = 1.0 / kernel.w(dx);
   const int artn = art_n;
-  const bool art_diss = ART && art_mode == ART_DISSIPATIVE;
-  const bool art_shift = ART && art_mode == ART_SHIFTED;
+  const bool art_diss = ART == 2 && art_mode == ART_DISSIPATIVE;
+  const bool art_shift = ART == 2 && art_mode == ART_SHIFTED;
   const bool tally = vflag_either;
 
   const int inum = list->inum;
@@ -993,24 +995,39 @@ void PairDSPHSolid::eval_forces()
         // closer than their neighbourhood are pushed apart
         if (art_shift) fn = DSPH::artificial_stress_factor_shifted(fn, art_fref[i], art_fref[j]);
         const double *rj = art[j];
-        const double axx = (ri[0] + rj[0]) * fn, ayy = (ri[1] + rj[1]) * fn, axy = (ri[3] + rj[3]) * fn;
-        const double azz = (DIM == 3) ? (ri[2] + rj[2]) * fn : 0.0;
-        const double axz = (DIM == 3) ? (ri[4] + rj[4]) * fn : 0.0;
-        const double ayz = (DIM == 3) ? (ri[5] + rj[5]) * fn : 0.0;
-        bool keep = true;
-        if (art_diss) {
+        if (!art_diss) {
+          txx += (ri[0] + rj[0]) * fn;
+          tyy += (ri[1] + rj[1]) * fn;
+          txy += (ri[3] + rj[3]) * fn;
+          if (DIM == 3) {
+            tzz += (ri[2] + rj[2]) * fn;
+            txz += (ri[4] + rj[4]) * fn;
+            tyz += (ri[5] + rj[5]) * fn;
+          }
+        } else {
           // dissipative form: the pair force acts only while its power on
           // the relative (half-step) velocity is <= 0, so it can only resist
           // relative motion and never adds energy; its work is booked with
           // the viscous forces
+          const double axx = (ri[0] + rj[0]) * fn, ayy = (ri[1] + rj[1]) * fn, axy = (ri[3] + rj[3]) * fn;
+          const double azz = (DIM == 3) ? (ri[2] + rj[2]) * fn : 0.0;
+          const double axz = (DIM == 3) ? (ri[4] + rj[4]) * fn : 0.0;
+          const double ayz = (DIM == 3) ? (ri[5] + rj[5]) * fn : 0.0;
           const double c = mi * mj;
           const double fax = c * (axx * gx + axy * gy + axz * gz);
           const double fay = c * (axy * gx + ayy * gy + ayz * gz);
           const double faz = (DIM == 3) ? c * (axz * gx + ayz * gy + azz * gz) : 0.0;
           const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
           const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
-          keep = fax * dvx + fay * dvy + ((DIM == 3) ? faz * dvz : 0.0) <= 0.0;
-          if (keep) {
+          if (fax * dvx + fay * dvy + ((DIM == 3) ? faz * dvz : 0.0) <= 0.0) {
+            txx += axx;
+            tyy += ayy;
+            txy += axy;
+            if (DIM == 3) {
+              tzz += azz;
+              txz += axz;
+              tyz += ayz;
+            }
             fvisc[i][0] += fax;
             fvisc[i][1] += fay;
             if (DIM == 3) fvisc[i][2] += faz;
@@ -1019,16 +1036,6 @@ void PairDSPHSolid::eval_forces()
               fvisc[j][1] -= fay;
               if (DIM == 3) fvisc[j][2] -= faz;
             }
-          }
-        }
-        if (keep) {
-          txx += axx;
-          tyy += ayy;
-          txy += axy;
-          if (DIM == 3) {
-            tzz += azz;
-            txz += axz;
-            tyz += ayz;
           }
         }
       }

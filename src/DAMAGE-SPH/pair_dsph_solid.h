@@ -117,7 +117,7 @@ class PairDSPHSolid : public Pair {
   template <class Shape> void forces_of_state(bool fresh);
   template <class Shape, int DIM> void rates_dim();
   template <class Shape, int DIM> void forces_dim(bool visc);
-  template <class Shape, int DIM, int NEWTON, int FULL> void forces_for(bool visc, bool artflag);
+  template <class Shape, int DIM, int NEWTON, int FULL> void forces_for(bool visc, int artflag);
   void particle_stresses(int nall);
   void particle_rates();
   bool correct_gradient(double *L, double *B) const;
