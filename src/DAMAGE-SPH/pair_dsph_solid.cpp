@@ -66,11 +66,11 @@ inline void add_outer(double *M, double c, double ax, double ay, double az, doub
 PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     Pair(lmp), dx(0.0), hfac(1.25), h(0.0), cut_global(0.0),
     kernel_type(DSPH::KernelType::CubicSpline), visc_alpha(1.0), visc_beta(1.0), art_eps(0.3),
-    art_n(4), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
+    art_n(4), art_mode(ART_STANDARD), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
     nsingular(0), singular_warned(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
     art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), bcorr(nullptr), amat(nullptr),
     dmg_rate(nullptr), xhalf(nullptr), pmass(nullptr),
-    pvol(nullptr), art_active(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0), reverse_stage(0),
+    pvol(nullptr), art_active(nullptr), art_fref(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0), reverse_stage(0),
     rates_fresh(false)
 {
   single_enable = 0;
@@ -117,7 +117,7 @@ void PairDSPHSolid::settings(int narg, char **arg)
   if (narg < 1)
     error->all(FLERR, "Illegal pair_style dsph/solid command: expected 'pair_style dsph/solid "
                       "dx [hfac eta] [kernel cubic|wendland] [visc alpha beta|off] "
-                      "[artstress eps n|off] [vgrad plain|corrected] [formulation plain|corrected] "
+                      "[artstress eps n [standard|dissipative|shifted]|off] [vgrad plain|corrected] [formulation plain|corrected] "
                       "[neigh half|full] [flaws seed|off]'");
   const char *cmd = "Pair style dsph/solid";
   dx = DSPHArgs::number(error, FLERR, cmd, "dx", arg[0]);
@@ -184,6 +184,14 @@ void PairDSPHSolid::settings(int narg, char **arg)
         if (art_n < 1 || art_n > 12)
           error->all(FLERR, "Pair style dsph/solid: artstress exponent n must be 1..12, got {}", art_n);
         iarg += 3;
+        // optional form; no other keyword has these names
+        art_mode = ART_STANDARD;
+        if (iarg < narg) {
+          const std::string form = arg[iarg];
+          if (form == "dissipative") art_mode = ART_DISSIPATIVE;
+          else if (form == "shifted") art_mode = ART_SHIFTED;
+          if (form == "standard" || form == "dissipative" || form == "shifted") ++iarg;
+        }
       }
     } else if (kw == "vgrad") {
       vgrad_correct = one_of("plain", "corrected");
@@ -210,7 +218,8 @@ void PairDSPHSolid::settings(int narg, char **arg)
     } else
       error->all(FLERR,
                  "Pair style dsph/solid: unknown keyword '{}' (allowed: hfac, kernel, visc, "
-                 "artstress, vgrad, formulation, neigh, flaws)", kw);
+                 "artstress, vgrad, formulation, neigh, flaws; after artstress eps n the form "
+                 "standard, dissipative or shifted)", kw);
   }
   // the corrected formulation is built on the corrected velocity gradient
   if (form_corrected && vgrad_given == 0)
@@ -363,6 +372,7 @@ void PairDSPHSolid::destroy_work()
   memory->destroy(pmass);
   memory->destroy(pvol);
   memory->destroy(art_active);
+  memory->destroy(art_fref);
   memory->destroy(pmat);
   memory->destroy(pcL);
   memory->destroy(sig_rho2);
@@ -385,6 +395,7 @@ void PairDSPHSolid::grow_work(int n)
   memory->create(pmass, nmax, "pair:pmass");
   memory->create(pvol, nmax, "pair:pvol");
   memory->create(art_active, nmax, "pair:art_active");
+  memory->create(art_fref, nmax, "pair:art_fref");
   memory->create(vmoment, nmax, 9, "pair:vmoment");
   memory->create(fvisc, nmax, 3, "pair:fvisc");
   if (form_corrected) {
@@ -663,9 +674,23 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
     DSPHCompat::forward_comm(comm, this);
   }
   particle_stresses(atom->nlocal + atom->nghost);
+  if (art_eps > 0.0 && art_mode == ART_SHIFTED) {
+    // per particle (owned and ghost) f^n at the spacing its density implies
+    const DSPH::Kernel<Shape> kernel(domain->dimension, h);
+    const double w_dx = kernel.w(dx);
+    double *rho = state.scalar(RHO);
+    for (int i = 0; i < atom->nlocal + atom->nghost; ++i) {
+      if (pmat[i] < 0) continue;
+      const double d = DSPH::artificial_stress_mean_spacing(dx, rho[i] / materials[pmat[i]].rho0,
+                                                            domain->dimension);
+      art_fref[i] = DSPH::artificial_stress_factor(kernel.w(d), w_dx, art_n);
+    }
+  }
 
   const bool visc = (visc_alpha > 0.0 || visc_beta > 0.0);
-  if (visc) {
+  // fvisc holds the forces whose work is booked as dissipation
+  const bool book = visc || (art_eps > 0.0 && art_mode == ART_DISSIPATIVE);
+  if (book) {
     const int nall = atom->nlocal + atom->nghost;
     for (int i = 0; i < nall; ++i) fvisc[i][0] = fvisc[i][1] = fvisc[i][2] = 0.0;
   }
@@ -673,7 +698,7 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
     forces_dim<Shape, 2>(visc);
   else
     forces_dim<Shape, 3>(visc);
-  if (visc && force->newton_pair && !full_list) {
+  if (book && force->newton_pair && !full_list) {
     reverse_stage = REVERSE_VISC;
     DSPHCompat::reverse_comm(comm, this);
   }
@@ -681,7 +706,9 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
 
 template <class Shape, int DIM> void PairDSPHSolid::forces_dim(bool visc)
 {
-  const bool artflag = art_eps > 0.0;
+  // 0: no artificial stress, 1: standard, 2: dissipative or shifted (the
+  // standard pair loop stays free of their per-pair tests)
+  const int artflag = (art_eps > 0.0) ? ((art_mode == ART_STANDARD) ? 1 : 2) : 0;
   if (full_list)
     forces_for<Shape, DIM, 0, 1>(visc, artflag);
   else if (force->newton_pair)
@@ -692,7 +719,7 @@ template <class Shape, int DIM> void PairDSPHSolid::forces_dim(bool visc)
 
 double PairDSPHSolid::viscous_power(double **v) const
 {
-  if (visc_alpha <= 0.0 && visc_beta <= 0.0) return 0.0;
+  if (visc_alpha <= 0.0 && visc_beta <= 0.0 && !(art_eps > 0.0 && art_mode == ART_DISSIPATIVE)) return 0.0;
   double p = 0.0;
   int *type = atom->type;
   for (int i = 0; i < atom->nlocal; ++i)
@@ -701,20 +728,20 @@ double PairDSPHSolid::viscous_power(double **v) const
 }
 
 template <class Shape, int DIM, int NEWTON, int FULL>
-void PairDSPHSolid::forces_for(bool visc, bool artflag)
+void PairDSPHSolid::forces_for(bool visc, int artflag)
 {
   if (form_corrected) {
     if (visc) {
-      if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 1>();
+      if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 1>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 1, 2, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 1>();
     } else {
-      if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 1>();
+      if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 1>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 0, 2, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 1>();
     }
     return;
   }
   if (visc) {
-    if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 0>();
+    if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 0>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 1, 2, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 0>();
   } else {
-    if (artflag) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 0>();
+    if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 0>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 0, 2, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 0>();
   }
 }
 
@@ -879,6 +906,8 @@ void PairDSPHSolid::eval_forces()
   const double cutsq_global = cut_global * cut_global;
   const double inv_w_dx = 1.0 / kernel.w(dx);
   const int artn = art_n;
+  const bool art_diss = ART == 2 && art_mode == ART_DISSIPATIVE;
+  const bool art_shift = ART == 2 && art_mode == ART_SHIFTED;
   const bool tally = vflag_either;
 
   const int inum = list->inum;
@@ -960,15 +989,54 @@ void PairDSPHSolid::eval_forces()
         }
       }
       if (art_pair) {
-        const double fn = DSPH::int_power(w * inv_w_dx, artn);
+        double fn = DSPH::int_power(w * inv_w_dx, artn);
+        // shifted form: less its value at the pair's mean spacing, so a
+        // smoothly strained lattice feels almost none of it and only pairs
+        // closer than their neighbourhood are pushed apart
+        if (art_shift) fn = DSPH::artificial_stress_factor_shifted(fn, art_fref[i], art_fref[j]);
         const double *rj = art[j];
-        txx += (ri[0] + rj[0]) * fn;
-        tyy += (ri[1] + rj[1]) * fn;
-        txy += (ri[3] + rj[3]) * fn;
-        if (DIM == 3) {
-          tzz += (ri[2] + rj[2]) * fn;
-          txz += (ri[4] + rj[4]) * fn;
-          tyz += (ri[5] + rj[5]) * fn;
+        if (!art_diss) {
+          txx += (ri[0] + rj[0]) * fn;
+          tyy += (ri[1] + rj[1]) * fn;
+          txy += (ri[3] + rj[3]) * fn;
+          if (DIM == 3) {
+            tzz += (ri[2] + rj[2]) * fn;
+            txz += (ri[4] + rj[4]) * fn;
+            tyz += (ri[5] + rj[5]) * fn;
+          }
+        } else {
+          // dissipative form: the pair force acts only while its power on
+          // the relative (half-step) velocity is <= 0, so it can only resist
+          // relative motion and never adds energy; its work is booked with
+          // the viscous forces
+          const double axx = (ri[0] + rj[0]) * fn, ayy = (ri[1] + rj[1]) * fn, axy = (ri[3] + rj[3]) * fn;
+          const double azz = (DIM == 3) ? (ri[2] + rj[2]) * fn : 0.0;
+          const double axz = (DIM == 3) ? (ri[4] + rj[4]) * fn : 0.0;
+          const double ayz = (DIM == 3) ? (ri[5] + rj[5]) * fn : 0.0;
+          const double c = mi * mj;
+          const double fax = c * (axx * gx + axy * gy + axz * gz);
+          const double fay = c * (axy * gx + ayy * gy + ayz * gz);
+          const double faz = (DIM == 3) ? c * (axz * gx + ayz * gy + azz * gz) : 0.0;
+          const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
+          const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
+          if (fax * dvx + fay * dvy + ((DIM == 3) ? faz * dvz : 0.0) <= 0.0) {
+            txx += axx;
+            tyy += ayy;
+            txy += axy;
+            if (DIM == 3) {
+              tzz += azz;
+              txz += axz;
+              tyz += ayz;
+            }
+            fvisc[i][0] += fax;
+            fvisc[i][1] += fay;
+            if (DIM == 3) fvisc[i][2] += faz;
+            if (jown) {
+              fvisc[j][0] -= fax;
+              fvisc[j][1] -= fay;
+              if (DIM == 3) fvisc[j][2] -= faz;
+            }
+          }
         }
       }
       const double mm = mi * mj;
@@ -1128,7 +1196,7 @@ void PairDSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 double PairDSPHSolid::memory_usage()
 {
   // sig_rho2, art (6 each), vgrad, vmoment (9 each), fvisc, xhalf (3 each),
-  // dmg_rate, pmass, pvol, pcL; art_active, pmat; formulation corrected:
-  // bcorr, amat (9 each)
-  return (double) nmax * ((41 + (bcorr ? 18 : 0)) * sizeof(double) + 2 * sizeof(int));
+  // dmg_rate, pmass, pvol, pcL, art_fref; art_active, pmat; formulation
+  // corrected: bcorr, amat (9 each)
+  return (double) nmax * ((42 + (bcorr ? 18 : 0)) * sizeof(double) + 2 * sizeof(int));
 }
