@@ -52,6 +52,7 @@ import re
 import subprocess
 import sys
 import tempfile
+import textwrap
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -248,7 +249,9 @@ def measure(out, rc, problem, y):
             "energy_growth": growth,
             "energy_end": (es[-1] / es[0] - 1.0) if ef and growth is not None else None,
             "subcritical": bool(sub(y)) if sub else False,
-            "conserved": P["conserved"], "samples": len(rows)}
+            "conserved": P["conserved"], "samples": len(rows),
+            # Koyna: damage fraction of the dam at the end (physical damage, not classified)
+            "dfrac_end": rows[-1].get("v_Dfrac") if rows else None}
 
 
 def classify(m):
@@ -399,23 +402,25 @@ def cmd_plot(a):
             ax.set_xticklabels(["%g" % c for c in CFLS], fontsize=7)
             ax.grid(alpha=0.3)
             if not recs:
-                ax.text(0.5, 0.5, "cannot express" if me.startswith("smd/") else "not run",
+                ax.text(0.5, 0.5, "not expressed\n(see stability.md)" if me.startswith("smd/") and not P["smd"]
+                        else "not run",
                         transform=ax.transAxes, ha="center", va="center", fontsize=8, color="0.4")
             if i == 0:
-                ax.set_title(P["title"], fontsize=7.5)
+                ax.set_title(textwrap.fill(P["title"], 30), fontsize=7.5)
             if j == 0:
                 ax.text(-0.42, 0.5, me.replace("/", "\n"), transform=ax.transAxes, rotation=90,
                         ha="center", va="center", fontsize=8, fontweight="bold")
             if i == len(meths) - 1:
                 ax.set_xlabel("CFL number  C = dt c_L / h", fontsize=7)
-            if j == 0 or True:
+            if i == len(meths) - 1 or i == 0:
                 ax.set_ylabel(P["ylabel"], fontsize=6)
     handles = [Line2D([], [], marker=MARKERS[c], color="w", markerfacecolor=COLORS[c],
                       markeredgecolor="k", markersize=8, label=CLASS_LABELS[c]) for c in CLASSES]
-    fig.legend(handles=handles, loc="upper center", ncol=3, fontsize=8, frameon=False)
-    fig.suptitle("Stability map: rows = formulation / artificial stress (smd: MACHDYN style)",
-                 fontsize=9, y=0.995 - 0.0)
-    fig.tight_layout(rect=(0.02, 0, 1, 1 - 0.9 / (1.55 * len(meths) + 1.2)))
+    hgt = 1.55 * len(meths) + 1.2
+    fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=8, frameon=False,
+               title="rows: formulation / artificial stress 'eps n' (smd: MACHDYN pair style)",
+               title_fontsize=8)
+    fig.tight_layout(rect=(0.02, 0.75 / hgt, 1, 1))
     os.makedirs(os.path.dirname(a.figure), exist_ok=True)
     fig.savefig(a.figure, dpi=110)
     # table: one line per (problem, method, y), one column per CFL
