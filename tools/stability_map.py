@@ -127,9 +127,9 @@ PROBLEMS = {
         vars=lambda m, c, y: dict(_dsph_vars(m), dx=y * 1e-3, cfl=c, writedata="no"),
         energy=lambda r: _sum(r, "KinEng", "PotEng"), conserved=True, subcritical=None),
     "bar": dict(
-        title="bar pulled to eps_end (in.bar, 5 transits)",
+        title="bar pulled to eps_end (in.bar, 10 transits)",
         dir="examples/stability", input="in.bar", ylabel="final strain / eps_min",
-        y=[0.5, 0.9, 10, 100], smd=True,
+        y=[0.5, 0.9, 10, 100, 1000], smd=True,
         # level < 1: damageable gk_rock; >= 1: its elastic twin (the
         # tension is then not relieved by fracture)
         vars=lambda m, c, y: dict(_dsph_vars(m), level=y, cfl=c,
@@ -441,8 +441,10 @@ def cmd_plot(a):
                         cells.append("")
                         continue
                     s = short[r["class"]]
-                    if r["class"] == "energy" or (r["class"] == "stable" and r["energy_growth"] is not None):
+                    if r["class"] == "energy" or (r["class"] == "stable" and (r["energy_growth"] or 0) > 0):
                         s += " %+.2g" % r["energy_growth"]
+                    if pr == "koyna" and r["class"] == "stable" and r.get("dfrac_end") is not None:
+                        s += " D=%.3f" % r["dfrac_end"]
                     if r["class"] == "clumping":
                         s += " %.2g" % r["clumped_max"]
                     if r["class"] == "damage":
