@@ -159,7 +159,9 @@ def koyna_vars(method, cfl, y, tmp):
         v["art"] = "off"
     else:
         w = art.split()
-        v.update({"art": "on", "art_eps": w[0], "art_n": w[1]})
+        # koyna.in writes "artstress ${art_eps} ${art_n}": further words of a
+        # variant ride along with n
+        v.update({"art": "on", "art_eps": w[0], "art_n": " ".join(w[1:])})
     return v
 
 
@@ -402,8 +404,11 @@ def cmd_plot(a):
             ax.set_xticklabels(["%g" % c for c in CFLS], fontsize=7)
             ax.grid(alpha=0.3)
             if not recs:
-                ax.text(0.5, 0.5, "not expressed\n(see stability.md)" if me.startswith("smd/") and not P["smd"]
-                        else "not run",
+                if me.startswith("smd/") and not P["smd"]:
+                    note = ("not expressible" if pr in ("rockblock", "koyna") else "not run") + "\n(see stability.md)"
+                else:
+                    note = "not run"
+                ax.text(0.5, 0.5, note,
                         transform=ax.transAxes, ha="center", va="center", fontsize=8, color="0.4")
             if i == 0:
                 ax.set_title(textwrap.fill(P["title"], 30), fontsize=7.5)
