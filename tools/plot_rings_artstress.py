@@ -2,10 +2,12 @@
 """Final states of two colliding-ring runs side by side (examples/rings).
 
   cd examples/rings
-  ../../build/lmp -in in.rings -var art "0.3 4" -log none && mv rings_art.data rings_standard.data
+  ../../build/lmp -in in.rings -var art "0.3 4" -log none   (VERIFY: restitution, min distance) && mv rings_art.data rings_standard.data
   ../../build/lmp -in in.rings -var art "0.6 4 shifted" -log none && mv rings_art.data rings_shifted.data
-  /usr/bin/python3 ../../tools/plot_rings_artstress.py rings_standard.data "artstress 0.3 4 (standard)" \\
-      rings_shifted.data "artstress 0.6 4 shifted" ../../doc/validation/img/rings_artstress_shifted.png
+  /usr/bin/python3 ../../tools/plot_rings_artstress.py rings_standard.data \\
+      "artstress 0.3 4 (standard): restitution 0.751, min distance 0.530 dx" rings_shifted.data \\
+      "artstress 0.6 4 shifted: restitution 0.730, min distance 0.510 dx" ../../doc/validation/img/rings_artstress_shifted.png
+(an optional sixth argument says when the states are from; default: in.rings' tend, 0.05 s)
 """
 import sys
 import numpy as np
@@ -26,7 +28,7 @@ def load(path):
     return np.array(rows)
 
 
-def main(f1, t1, f2, t2, out):
+def main(f1, t1, f2, t2, out, when="t = 0.05 s, the end of in.rings' default run"):
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
     for a, f, t in ((ax[0], f1, t1), (ax[1], f2, t2)):
         d = load(f)
@@ -39,12 +41,12 @@ def main(f1, t1, f2, t2, out):
     ax[0].set_ylabel("y [cm]")
     h, l = ax[1].get_legend_handles_labels()
     fig.legend(h, l, loc="upper right", ncol=2, markerscale=6, fontsize=9)
-    fig.suptitle("Colliding rings, final state", fontsize=11)
+    fig.suptitle("Colliding rings, final state ({})".format(when), fontsize=11)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 6:
+    if len(sys.argv) not in (6, 7):
         sys.exit(__doc__)
     main(*sys.argv[1:])
