@@ -2,12 +2,13 @@
 """Final states of two colliding-ring runs side by side (examples/rings).
 
   cd examples/rings
-  ../../build/lmp -in in.rings -var art "0.3 4" -log none   (VERIFY: restitution, min distance) && mv rings_art.data rings_standard.data
+  ../../build/lmp -in in.rings -var art "0.3 4" -log none && mv rings_art.data rings_standard.data
   ../../build/lmp -in in.rings -var art "0.6 4 shifted" -log none && mv rings_art.data rings_shifted.data
   /usr/bin/python3 ../../tools/plot_rings_artstress.py rings_standard.data \\
       "artstress 0.3 4 (standard): restitution 0.751, min distance 0.530 dx" rings_shifted.data \\
       "artstress 0.6 4 shifted: restitution 0.730, min distance 0.510 dx" ../../doc/validation/img/rings_artstress_shifted.png
-(an optional sixth argument says when the states are from; default: in.rings' tend, 0.05 s)
+(the panel titles: restitution and min distance of each run's VERIFY line;
+an optional sixth argument says when the states are from; default: in.rings' tend, 0.05 s)
 """
 import sys
 import numpy as np

@@ -76,7 +76,7 @@ CFLS = [0.1, 0.3, 0.6, 1.0, 1.5, 2.0]
 # Methods: the artificial-stress setting is the string given to the
 # pair style's artstress keyword ("eps n" or off), so a new variant is one
 # more entry here (e.g. "plain/0.3 4 <variant keyword>").
-METHODS = ["plain/off", "plain/0.3 4", "corrected/off", "corrected/0.3 4",
+METHODS = ["plain/off", "plain/0.3 4", "plain/0.6 4 shifted", "corrected/off", "corrected/0.3 4",
            "smd/ulsph", "smd/tlsph"]
 
 
