@@ -73,6 +73,8 @@ option(DSPH_BUILD_PLUGIN_2025 "also build lammps-4Feb2025/dsphplugin.so" ${_dsph
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# Eigen (header only): the closed-form 3x3 principal stresses (dsph_principal.h)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Compile definitions must match the LAMMPS library's ABI (Debian: smallbig,
 # no exceptions, gzip/png/jpeg on; class layouts depend on some of them).
@@ -82,7 +84,7 @@ set(DSPH_LAMMPS_DEFS LAMMPS_SMALLBIG LAMMPS_GZIP LAMMPS_PNG LAMMPS_JPEG
 # Physics headers only: no LAMMPS, usable from the unit tests
 add_library(dsph_physics INTERFACE)
 target_include_directories(dsph_physics INTERFACE ${CMAKE_SOURCE_DIR}/src/DAMAGE-SPH)
-target_link_libraries(dsph_physics INTERFACE PkgConfig::FFTW3)
+target_link_libraries(dsph_physics INTERFACE PkgConfig::FFTW3 Eigen3::Eigen)
 
 file(GLOB DSPH_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/DAMAGE-SPH/*.cpp)
 list(FILTER DSPH_STYLE_SOURCES EXCLUDE REGEX "dsph_plugin\\.cpp$")

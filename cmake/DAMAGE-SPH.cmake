@@ -6,6 +6,9 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DSPH_FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 target_link_libraries(lammps PRIVATE PkgConfig::DSPH_FFTW3)
+# Eigen (header only): closed-form 3x3 principal stresses (dsph_principal.h)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(lammps PRIVATE Eigen3::Eigen)
 
 # the version switches of src/DAMAGE-SPH/dsph_compat.h (yyyymmdd, from
 # LAMMPS' own cmake/Modules/LAMMPSUtils.cmake)

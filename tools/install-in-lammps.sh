@@ -4,7 +4,8 @@
 #   cmake -S /path/to/lammps/cmake -B build-lammps -D PKG_DAMAGE-SPH=ON [...]
 # Copies src/DAMAGE-SPH to <tree>/src/DAMAGE-SPH, cmake/DAMAGE-SPH.cmake to
 # <tree>/cmake/Modules/Packages/, and adds DAMAGE-SPH to the package lists
-# of <tree>/cmake/CMakeLists.txt (once). Needs FFTW3 (pkg-config fftw3).
+# of <tree>/cmake/CMakeLists.txt (once). Needs FFTW3 (pkg-config fftw3) and
+# Eigen 3 (its CMake package, libeigen3-dev).
 set -euo pipefail
 tree="${1:?usage: install-in-lammps.sh LAMMPS_SOURCE_TREE}"
 here="$(cd "$(dirname "$0")/.." && pwd)"

@@ -5,8 +5,8 @@
 set -euo pipefail
 
 CACHE="${DSPH_CACHE:-/var/cache/damage-sph}"
-# libeigen3-dev: for the MACHDYN package of tools/build-lammps.sh (DAMAGE-SPH
-# itself does not use Eigen)
+# libeigen3-dev: the closed-form 3x3 principal stresses of DAMAGE-SPH
+# (dsph_principal.h), and the MACHDYN package of tools/build-lammps.sh
 PKGS=(lammps liblammps-dev liblammps0 openmpi-bin libopenmpi-dev libeigen3-dev
       libfftw3-dev libpng-dev libjpeg-dev libgtest-dev cmake g++ make dpkg-dev
       python3 python3-numpy python3-matplotlib python3-lammps)

@@ -44,7 +44,23 @@ inline void artificial_stress(const double sigma[6], double rho, double eps, int
     return;
   }
   double eval[3], evec[3][3];
-  principal_stress(sigma, eval, evec);
+  if (sigma[Sym::XZ] == 0.0 && sigma[Sym::YZ] == 0.0) {
+    principal_stress_plane(sigma, eval, evec);
+  } else {
+    // closed-form 3x3: the eigenvalues first; clearly without tension R = 0,
+    // clearly all in tension R = c0 sigma (the margin covers the error of
+    // the trigonometric roots near a repeated eigenvalue), else the
+    // eigenvectors too
+    double l[3];
+    principal_values_direct(sigma, l);
+    const double tol = 1e-6 * std::fmax(std::fabs(l[0]), std::fabs(l[2]));
+    if (l[2] < -tol) return;
+    if (l[0] > tol) {
+      for (int k = 0; k < 6; ++k) R[k] = c0 * sigma[k];
+      return;
+    }
+    principal_stress_direct(sigma, l, eval, evec);
+  }
   for (int k = 0; k < 3; ++k) {
     if (!(eval[k] > 0.0)) continue;
     const double r = c0 * eval[k];

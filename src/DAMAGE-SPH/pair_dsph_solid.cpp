@@ -36,10 +36,13 @@ using namespace LAMMPS_NS;
 using namespace DSPHState;
 
 namespace {
-// forward communication: before pass 1 the ghosts need v_eval and rho, before
+// forward communication: before pass 1 the ghosts need v_eval and rho (rho
+// only where the ghosts do not hold it yet from the last force pass), before
 // pass 2 the advanced rho, S and D, and with formulation corrected then also
-// the correction B^-T (4 values in 2D, 9 in 3D)
-enum { COMM_VEL_RHO, COMM_STATE, COMM_BCORR };
+// the correction B^-T (4 values in 2D, 9 in 3D). In 2D (plane strain) the z
+// components v_z, S_xz, S_yz are zero and are not sent: per ghost and step
+// 2 + 6 values forward and 5 + 2 back instead of 4 + 8 and 10 + 3.
+enum { COMM_VEL_RHO, COMM_VEL, COMM_STATE, COMM_BCORR };
 // reverse communication: pass-1 rates, the viscous forces of pass 2, or the
 // kernel moment of the force positions (formulation corrected)
 enum { REVERSE_RATES, REVERSE_VISC, REVERSE_MOMENT };
@@ -71,7 +74,7 @@ PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), bcorr(nullptr), amat(nullptr),
     dmg_rate(nullptr), xhalf(nullptr), pmass(nullptr),
     pvol(nullptr), art_active(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0), reverse_stage(0),
-    rates_fresh(false)
+    rates_fresh(false), state_sent_step(-1), state_sent_build(-1)
 {
   single_enable = 0;
   restartinfo = 0;    // like many-body styles: pair_style and pair_coeff are re-issued
@@ -547,7 +550,12 @@ void PairDSPHSolid::rate_pass()
 
 template <class Shape> void PairDSPHSolid::rates_for()
 {
-  comm_stage = COMM_VEL_RHO;
+  // the ghosts still hold the rho of the last force pass if that was the
+  // previous step and the ghosts have not been rebuilt since (only fix
+  // dsph/integrate changes rho, after this pass)
+  const bool ghost_rho = state_sent_step == update->ntimestep - 1 &&
+      state_sent_build == neighbor->lastcall;
+  comm_stage = ghost_rho ? COMM_VEL : COMM_VEL_RHO;
   DSPHCompat::forward_comm(comm, this);
   // per particle once, not per pair: mass, volume m/rho and the half-step
   // position x - dt/2 v_eval (the gradients belong there, see eval_rates)
@@ -604,8 +612,9 @@ void PairDSPHSolid::compute(int eflag, int vflag)
   if (atom->nmax > nmax || (form_corrected && !bcorr)) grow_work(std::max(atom->nmax, nmax));
 
   // ghosts need v_eval for the viscosity; the rate pass of this step sent it
+  // (rho follows with the state)
   if (!rates_fresh) {
-    comm_stage = COMM_VEL_RHO;
+    comm_stage = COMM_VEL;
     DSPHCompat::forward_comm(comm, this);
   }
   const bool fresh = rates_fresh;
@@ -654,6 +663,8 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
 {
   comm_stage = COMM_STATE;
   DSPHCompat::forward_comm(comm, this);
+  state_sent_step = update->ntimestep;
+  state_sent_build = neighbor->lastcall;
   if (form_corrected) {
     // the correction B^-T of the force positions, then to the ghosts (the
     // rate pass has B of the half-step positions: reused here it conserves
@@ -1033,18 +1044,19 @@ int PairDSPHSolid::pack_forward_comm(int n, int *list, double *buf, int pbc_flag
     dv[1] = pbc[1] * hr[1] + pbc[3] * hr[3];
     dv[2] = pbc[2] * hr[2];
   }
+  const bool d3 = domain->dimension == 3;
   int *mask = atom->mask;
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const int j = list[k];
-    if (comm_stage == COMM_VEL_RHO) {
+    if (comm_stage == COMM_VEL_RHO || comm_stage == COMM_VEL) {
       const bool shift = vremap && (mask[j] & domain->deform_groupbit);
       buf[m++] = ve[j][0] + (shift ? dv[0] : 0.0);
       buf[m++] = ve[j][1] + (shift ? dv[1] : 0.0);
-      buf[m++] = ve[j][2] + (shift ? dv[2] : 0.0);
-      buf[m++] = rho[j];
+      if (d3) buf[m++] = ve[j][2] + (shift ? dv[2] : 0.0);
+      if (comm_stage == COMM_VEL_RHO) buf[m++] = rho[j];
     } else if (comm_stage == COMM_BCORR) {
-      if (domain->dimension == 2) {
+      if (!d3) {
         buf[m++] = bcorr[j][0];
         buf[m++] = bcorr[j][1];
         buf[m++] = bcorr[j][3];
@@ -1053,7 +1065,10 @@ int PairDSPHSolid::pack_forward_comm(int n, int *list, double *buf, int pbc_flag
         for (int c = 0; c < 9; ++c) buf[m++] = bcorr[j][c];
     } else {
       buf[m++] = rho[j];
-      for (int c = 0; c < 6; ++c) buf[m++] = S[j][c];
+      if (d3)
+        for (int c = 0; c < 6; ++c) buf[m++] = S[j][c];
+      else
+        for (int c = 0; c < 4; ++c) buf[m++] = S[j][c];    // xx yy zz xy
       buf[m++] = D[j];
     }
   }
@@ -1064,15 +1079,16 @@ void PairDSPHSolid::unpack_forward_comm(int n, int first, double *buf)
 {
   double *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
   double **S = state.tensor(STRESS), **ve = state.tensor(V_EVAL);
+  const bool d3 = domain->dimension == 3;
   int m = 0;
   for (int i = first; i < first + n; ++i) {
-    if (comm_stage == COMM_VEL_RHO) {
+    if (comm_stage == COMM_VEL_RHO || comm_stage == COMM_VEL) {
       ve[i][0] = buf[m++];
       ve[i][1] = buf[m++];
-      ve[i][2] = buf[m++];
-      rho[i] = buf[m++];
+      ve[i][2] = d3 ? buf[m++] : 0.0;
+      if (comm_stage == COMM_VEL_RHO) rho[i] = buf[m++];
     } else if (comm_stage == COMM_BCORR) {
-      if (domain->dimension == 2) {
+      if (!d3) {
         bcorr[i][0] = buf[m++];
         bcorr[i][1] = buf[m++];
         bcorr[i][3] = buf[m++];
@@ -1083,26 +1099,39 @@ void PairDSPHSolid::unpack_forward_comm(int n, int first, double *buf)
         for (int c = 0; c < 9; ++c) bcorr[i][c] = buf[m++];
     } else {
       rho[i] = buf[m++];
-      for (int c = 0; c < 6; ++c) S[i][c] = buf[m++];
+      if (d3)
+        for (int c = 0; c < 6; ++c) S[i][c] = buf[m++];
+      else {
+        for (int c = 0; c < 4; ++c) S[i][c] = buf[m++];
+        S[i][4] = S[i][5] = 0.0;
+      }
       D[i] = buf[m++];
     }
   }
 }
 
+// in 2D only the in-plane (xx xy yx yy) block of the 3x3 sums is nonzero
+static const int kInPlane[4] = {0, 1, 3, 4};
+
 int PairDSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 {
   double *drho = state.scalar(DRHO);
+  const bool d3 = domain->dimension == 3;
+  const int nc = d3 ? 9 : 4;
   int m = 0;
   for (int i = first; i < first + n; ++i) {
     if (reverse_stage == REVERSE_RATES) {
       buf[m++] = drho[i];
-      for (int k = 0; k < 9; ++k) buf[m++] = vgrad[i][k];
+      for (int k = 0; k < nc; ++k) buf[m++] = vgrad[i][d3 ? k : kInPlane[k]];
       if (need_moment)
-        for (int k = 0; k < 9; ++k) buf[m++] = vmoment[i][k];
+        for (int k = 0; k < nc; ++k) buf[m++] = vmoment[i][d3 ? k : kInPlane[k]];
     } else if (reverse_stage == REVERSE_MOMENT) {
-      for (int k = 0; k < 9; ++k) buf[m++] = vmoment[i][k];
-    } else
-      for (int k = 0; k < 3; ++k) buf[m++] = fvisc[i][k];
+      for (int k = 0; k < nc; ++k) buf[m++] = vmoment[i][d3 ? k : kInPlane[k]];
+    } else {
+      buf[m++] = fvisc[i][0];
+      buf[m++] = fvisc[i][1];
+      if (d3) buf[m++] = fvisc[i][2];
+    }
   }
   return m;
 }
@@ -1110,18 +1139,23 @@ int PairDSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 void PairDSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 {
   double *drho = state.scalar(DRHO);
+  const bool d3 = domain->dimension == 3;
+  const int nc = d3 ? 9 : 4;
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const int j = list[k];
     if (reverse_stage == REVERSE_RATES) {
       drho[j] += buf[m++];
-      for (int c = 0; c < 9; ++c) vgrad[j][c] += buf[m++];
+      for (int c = 0; c < nc; ++c) vgrad[j][d3 ? c : kInPlane[c]] += buf[m++];
       if (need_moment)
-        for (int c = 0; c < 9; ++c) vmoment[j][c] += buf[m++];
+        for (int c = 0; c < nc; ++c) vmoment[j][d3 ? c : kInPlane[c]] += buf[m++];
     } else if (reverse_stage == REVERSE_MOMENT) {
-      for (int c = 0; c < 9; ++c) vmoment[j][c] += buf[m++];
-    } else
-      for (int c = 0; c < 3; ++c) fvisc[j][c] += buf[m++];
+      for (int c = 0; c < nc; ++c) vmoment[j][d3 ? c : kInPlane[c]] += buf[m++];
+    } else {
+      fvisc[j][0] += buf[m++];
+      fvisc[j][1] += buf[m++];
+      if (d3) fvisc[j][2] += buf[m++];
+    }
   }
 }
 

@@ -98,6 +98,8 @@ class PairDSPHSolid : public Pair {
   int comm_stage;       // which fields pack_forward_comm sends
   int reverse_stage;    // which fields pack_reverse_comm sends
   bool rates_fresh;     // the rate pass of this step has sent v_eval to the ghosts
+  bigint state_sent_step;     // step of the last forward comm of the state (rho, S, D)
+  bigint state_sent_build;    // neighbor->lastcall at that comm (the ghosts it went to)
 
   void allocate();
   void grow_work(int);

@@ -150,3 +150,41 @@ TEST(ArtificialStress, FactorIsIntegerPower)
   EXPECT_EQ(artificial_stress_factor(3.0, 3.0, 4), 1.0);    // f = 1 at r = dx
   EXPECT_EQ(artificial_stress_factor(0.0, 3.0, 4), 0.0);    // vanishes at the support edge
 }
+
+// 3D: the closed-form path (eigenvalues first, vectors only for mixed signs)
+// against the tensile part from the Jacobi sweeps, for random tensors of
+// every sign pattern and for near-degenerate spectra
+TEST(ArtificialStress, ThreeDMatchesJacobi)
+{
+  std::srand(37);
+  const double rho = 2.2, eps = 0.3;
+  for (int t = 0; t < 3000; ++t) {
+    double e[3][3], s[6] = {0, 0, 0, 0, 0, 0};
+    random_frame(e, false);
+    double l[3];
+    for (double &x : l) x = urand();
+    if (t % 4 == 1) l[1] = l[0] * (1.0 + 1e-11);           // nearly repeated
+    if (t % 4 == 2) l[0] = l[1] = l[2] = std::fabs(l[0]);    // isotropic tension
+    if (t % 4 == 3) l[2] = 1e-14 * l[0];                    // one nearly zero
+    for (int k = 0; k < 3; ++k) add_dyad(s, l[k], e[k]);
+    double R[6], expect[6] = {0, 0, 0, 0, 0, 0}, ej[3], vj[3][3];
+    artificial_stress(s, rho, eps, 3, R);
+    principal_stress_jacobi(s, ej, vj);
+    for (int k = 0; k < 3; ++k)
+      if (ej[k] > 0.0) add_dyad(expect, -eps * ej[k] / (rho * rho), vj[k]);
+    for (int k = 0; k < 6; ++k) EXPECT_NEAR(R[k], expect[k], 1e-13) << t << " " << k;
+  }
+  // two and three equal principal stresses of either sign, exactly
+  const double l2[][3] = {{1, 0, 0}, {-1, 0, 0}, {1, 1, -1}, {-1, -1, 1}, {1, 1, 1}, {2, 2, 0}};
+  for (const auto &l : l2)
+    for (int t = 0; t < 100; ++t) {
+      double e[3][3], s[6] = {0, 0, 0, 0, 0, 0}, R[6], expect[6] = {0, 0, 0, 0, 0, 0};
+      random_frame(e, false);
+      for (int k = 0; k < 3; ++k) {
+        add_dyad(s, l[k], e[k]);
+        if (l[k] > 0) add_dyad(expect, -eps * l[k] / (rho * rho), e[k]);
+      }
+      artificial_stress(s, rho, eps, 3, R);
+      for (int k = 0; k < 6; ++k) EXPECT_NEAR(R[k], expect[k], 1e-13) << l[0] << l[1] << l[2];
+    }
+}

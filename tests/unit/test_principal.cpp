@@ -245,3 +245,56 @@ TEST(Principal, MaxPrincipal)
   const double comp[6] = {-1, -2, -3, 0, 0, 0};
   EXPECT_EQ(max_principal(comp), -1.0);
 }
+
+// The closed form (Eigen's computeDirect) against the Jacobi sweeps: the
+// same eigenvalues to rounding of |s|, the same spectral decomposition
+// (sum_k l_k e_k e_k^T, which does not depend on the basis chosen inside a
+// repeated eigenvalue), orthonormal vectors.
+void direct(const double *s, double *e, double (*v)[3]) { principal_stress_direct(s, e, v); }
+const double kIdentity[6] = {1, 1, 1, 0, 0, 0};
+
+TEST(Principal, DirectMatchesJacobi)
+{
+  std::srand(31);
+  const double spectra[][3] = {{3, 1, -2},   {5, 5, -1},   {2, -4, -4},     {7, 7, 7},
+                               {1, 1e-9, 0}, {1, 0, 0},    {0, 0, 0},       {1e8, -1e8, 1},
+                               {1, 1 + 1e-12, -1}, {-1e-3, 2e6, 2e6 + 1e-4}};
+  int n = 0;
+  for (int t = 0; t < 3000; ++t) {
+    double s[6];
+    if (t < 1000) {
+      const double mag = std::pow(10.0, 6.0 * urand());
+      for (double &x : s) x = mag * urand();
+    } else {
+      double R[3][3];
+      random_rotation(R);
+      compose(R, spectra[t % 10], s);
+    }
+    if (t % 7 == 3)    // shifted: nearly isotropic, the spread small against |s|
+      for (int k = 0; k < 6; ++k) s[k] += 1e4 * kIdentity[k];
+    double ej[3], vj[3][3], ed[3], vd[3][3], lo[3];
+    principal_stress_jacobi(s, ej, vj);
+    principal_stress_direct(s, ed, vd);
+    principal_values_direct(s, lo);
+    check_round_trip(s, direct, 1e-12);
+    const double scale = frob(s) > 0 ? frob(s) : 1.0;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(ed[k], ej[k], 1e-13 * scale) << t << " " << k;
+      // the trigonometric roots alone: ~1e-8 |s| near a repeated eigenvalue
+      EXPECT_NEAR(lo[2 - k], ej[k], 1e-7 * scale) << t << " " << k;
+    }
+    // tensile part sum_{l>0} l e e^T, the quantity the artificial stress needs
+    double pj[6] = {0, 0, 0, 0, 0, 0}, pd[6] = {0, 0, 0, 0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      const double lj = ej[k] > 0 ? ej[k] : 0.0, ld = ed[k] > 0 ? ed[k] : 0.0;
+      const int a[6] = {0, 1, 2, 0, 0, 1}, b[6] = {0, 1, 2, 1, 2, 2};
+      for (int c = 0; c < 6; ++c) {
+        pj[c] += lj * vj[k][a[c]] * vj[k][b[c]];
+        pd[c] += ld * vd[k][a[c]] * vd[k][b[c]];
+      }
+    }
+    for (int c = 0; c < 6; ++c) EXPECT_NEAR(pd[c], pj[c], 1e-12 * scale) << t << " " << c;
+    ++n;
+  }
+  EXPECT_EQ(n, 3000);
+}
