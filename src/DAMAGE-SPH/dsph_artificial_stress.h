@@ -11,6 +11,43 @@
 
 namespace DSPH {
 
+namespace detail {
+// the 3D part of artificial_stress (R zeroed by the caller), apart so that
+// the 2D path stays small enough to be inlined into the per-particle loop
+inline void artificial_stress_3d(const double sigma[6], double c0, double R[6])
+{
+  double eval[3], evec[3][3];
+  if (sigma[Sym::XZ] == 0.0 && sigma[Sym::YZ] == 0.0) {
+    principal_stress_plane(sigma, eval, evec);
+  } else {
+    // closed-form 3x3: the eigenvalues first; clearly without tension R = 0,
+    // clearly all in tension R = c0 sigma (the margin covers the error of
+    // the trigonometric roots near a repeated eigenvalue), else the
+    // eigenvectors too
+    double l[3];
+    principal_values_direct(sigma, l);
+    const double tol = 1e-6 * std::fmax(std::fabs(l[0]), std::fabs(l[2]));
+    if (l[2] < -tol) return;
+    if (l[0] > tol) {
+      for (int k = 0; k < 6; ++k) R[k] = c0 * sigma[k];
+      return;
+    }
+    principal_stress_direct(sigma, l, eval, evec);
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (!(eval[k] > 0.0)) continue;
+    const double r = c0 * eval[k];
+    const double *e = evec[k];
+    R[Sym::XX] += r * e[0] * e[0];
+    R[Sym::YY] += r * e[1] * e[1];
+    R[Sym::XY] += r * e[0] * e[1];
+    R[Sym::ZZ] += r * e[2] * e[2];
+    R[Sym::XZ] += r * e[0] * e[2];
+    R[Sym::YZ] += r * e[1] * e[2];
+  }
+}
+}    // namespace detail
+
 // R_ii = -eps sigma_ii / rho^2 for tensile principal sigma_ii, 0 otherwise,
 // rotated back to xyz. dim == 2 uses only the in-plane block (the z
 // direction has no particles to clump); dim == 1 only xx.
@@ -43,35 +80,7 @@ inline void artificial_stress(const double sigma[6], double rho, double eps, int
     R[Sym::XY] = f * xy;
     return;
   }
-  double eval[3], evec[3][3];
-  if (sigma[Sym::XZ] == 0.0 && sigma[Sym::YZ] == 0.0) {
-    principal_stress_plane(sigma, eval, evec);
-  } else {
-    // closed-form 3x3: the eigenvalues first; clearly without tension R = 0,
-    // clearly all in tension R = c0 sigma (the margin covers the error of
-    // the trigonometric roots near a repeated eigenvalue), else the
-    // eigenvectors too
-    double l[3];
-    principal_values_direct(sigma, l);
-    const double tol = 1e-6 * std::fmax(std::fabs(l[0]), std::fabs(l[2]));
-    if (l[2] < -tol) return;
-    if (l[0] > tol) {
-      for (int k = 0; k < 6; ++k) R[k] = c0 * sigma[k];
-      return;
-    }
-    principal_stress_direct(sigma, l, eval, evec);
-  }
-  for (int k = 0; k < 3; ++k) {
-    if (!(eval[k] > 0.0)) continue;
-    const double r = c0 * eval[k];
-    const double *e = evec[k];
-    R[Sym::XX] += r * e[0] * e[0];
-    R[Sym::YY] += r * e[1] * e[1];
-    R[Sym::XY] += r * e[0] * e[1];
-    R[Sym::ZZ] += r * e[2] * e[2];
-    R[Sym::XZ] += r * e[0] * e[2];
-    R[Sym::YZ] += r * e[1] * e[2];
-  }
+  detail::artificial_stress_3d(sigma, c0, R);
 }
 
 // x^n (n >= 0) by repeated squaring: called per pair, so no std::pow

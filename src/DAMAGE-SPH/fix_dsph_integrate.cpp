@@ -258,8 +258,17 @@ void FixDSPHIntegrate::setup(int)
   // longitudinal sound speed per atom type (0 for types of other pair styles)
   cL_type.assign(atom->ntypes + 1, 0.0);
   vlim2_type.assign(atom->ntypes + 1, 0.0);
+  // density band per type in kg/m^3 for check_sanity's fast path, slightly
+  // inside the band (NaN fails both comparisons)
+  rho_lo_type.assign(atom->ntypes + 1, 0.0);
+  rho_hi_type.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; ++t)
-    if (pair->handles_type(t)) cL_type[t] = pair->material_of_type(t).longitudinal_speed();
+    if (pair->handles_type(t)) {
+      const DSPH::Material &mat = pair->material_of_type(t);
+      cL_type[t] = mat.longitudinal_speed();
+      rho_lo_type[t] = rho_lo * mat.rho0 * (1.0 + 1e-12);
+      rho_hi_type[t] = rho_hi * mat.rho0 * (1.0 - 1e-12);
+    }
   if (auto_dt) {
     reset_dt_global(dt_stable);
   } else if (dt_max_ratio > 0.0 && update->dt > dt_max_ratio * dt_stable) {
@@ -423,6 +432,13 @@ void FixDSPHIntegrate::check_sanity(const char *where)
   nopen_local = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
+    // fast path for the usual case: x * 0 is 0 for finite x and NaN for inf
+    // or NaN, so one sum tests x, v and S; rho well inside the band of its
+    // type (a margin keeps the decision of the exact test below)
+    double z = 0.0;
+    for (int k = 0; k < 3; ++k) z += x[i][k] * 0.0 + v[i][k] * 0.0;
+    for (int k = 0; k < 6; ++k) z += S[i][k] * 0.0;
+    if (z == 0.0 && rho[i] > rho_lo_type[type[i]] && rho[i] < rho_hi_type[type[i]]) continue;
     bool finite = std::isfinite(rho[i]);
     for (int k = 0; k < 3; ++k) finite = finite && std::isfinite(x[i][k]) && std::isfinite(v[i][k]);
     for (int k = 0; k < 6; ++k) finite = finite && std::isfinite(S[i][k]);

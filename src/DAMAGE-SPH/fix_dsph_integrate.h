@@ -73,6 +73,7 @@ class FixDSPHIntegrate : public Fix {
   void check_sanity(const char *where);
   void check_runaway();
   std::vector<double> cL_type, vlim2_type;    // per atom type, set at setup
+  std::vector<double> rho_lo_type, rho_hi_type;    // per atom type, set at setup
   double box_extent() const;
   void reset_dt_global(double dt);
 };

@@ -567,7 +567,9 @@ template <class Shape> void PairDSPHSolid::rates_for()
   const double hdt = 0.5 * update->dt;
   for (int i = 0; i < nall; ++i) {
     drho[i] = 0.0;
-    for (int k = 0; k < 9; ++k) vgrad[i][k] = vmoment[i][k] = 0.0;
+    for (int k = 0; k < 9; ++k) vgrad[i][k] = 0.0;
+    if (need_moment)
+      for (int k = 0; k < 9; ++k) vmoment[i][k] = 0.0;
     pmat[i] = map[type[i]];
     if (pmat[i] < 0) continue;
     pmass[i] = rmass ? rmass[i] : mass[type[i]];
