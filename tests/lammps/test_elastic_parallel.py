@@ -1,6 +1,6 @@
 """An elastic run of dsph/solid gives the same energies on 1, 2 and 4 MPI
 ranks (1e-9 relative after 200 steps), with newton on and off, with half and
-full neighbour lists, and in 3D."""
+full neighbour lists, with neighbour rebuilds during the run, and in 3D."""
 
 import os
 from lmprun import run, thermo, check, rel, SOURCE_DIR
@@ -30,6 +30,20 @@ for np in (2, 4):
           "np={} ke+pe {:.17g} vs np=1 {:.17g} (rel {:.2e} < {})".format(
               np, ke + pe, ke1 + pe1, rel(ke + pe, ke1 + pe1), TOL))
     check(rel(ke, ke1) < TOL, "np={} ke rel diff {:.2e}".format(np, rel(ke, ke1)))
+
+# ghosts keep the density of the last force pass between neighbour rebuilds
+# and get it anew after one: 2 ranks with a rebuild every 7 steps, the atoms
+# sorted at each (so that the ghosts are refilled in a new order). Measured:
+# 1e-15 relative; ghosts keeping their stale density after the rebuild give
+# 3e-10 in ke+pe and 1.3e-8 in the pressure
+TOL_REBUILD = 1e-12
+ker, per, _ = energies(2, check="no", nevery=7, sort=7)
+check(rel(ker + per, ke1 + pe1) < TOL_REBUILD,
+      "np=2, rebuild and sort every 7 steps: ke+pe rel diff {:.2e} < {}".format(
+          rel(ker + per, ke1 + pe1), TOL_REBUILD))
+check(rel(pressures[-1][2], pressures[0][2]) < TOL_REBUILD,
+      "np=2, rebuild and sort every 7 steps: pressure rel diff {:.2e} < {}".format(
+          rel(pressures[-1][2], pressures[0][2]), TOL_REBUILD))
 
 keo, peo, _ = energies(1, newton="off")
 check(rel(keo + peo, ke1 + pe1) < TOL,
