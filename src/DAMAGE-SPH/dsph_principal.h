@@ -3,7 +3,8 @@
 // degenerate ones), no allocation, bounded work. Plane-strain tensors
 // (xz = yz = 0, every particle of a 2D run) take a closed-form 2x2 path.
 // principal_stress_direct is a closed form for 3x3 (below), several times
-// cheaper than the sweeps; the 3D artificial stress uses it.
+// cheaper than the sweeps, to the same accuracy; principal_stress and
+// max_principal use it for 3D tensors, the sweeps stay as the reference.
 #ifndef DSPH_PRINCIPAL_H
 #define DSPH_PRINCIPAL_H
 
@@ -206,7 +207,7 @@ inline void principal_stress(const double s[6], double eval[3], double evec[3][3
   if (s[Sym::XZ] == 0.0 && s[Sym::YZ] == 0.0)
     principal_stress_plane(s, eval, evec);
   else
-    principal_stress_jacobi(s, eval, evec);
+    principal_stress_direct(s, eval, evec);
 }
 
 inline double max_principal(const double s[6])
@@ -217,7 +218,7 @@ inline double max_principal(const double s[6])
     return inplane > s[Sym::ZZ] ? inplane : s[Sym::ZZ];
   }
   double eval[3], evec[3][3];
-  principal_stress_jacobi(s, eval, evec);
+  principal_stress_direct(s, eval, evec);
   return eval[0];
 }
 
