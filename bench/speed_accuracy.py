@@ -47,7 +47,10 @@ C_WAVE = 5847.05346          # c_L of steel_like [m/s] (elastic.md)
 # Configurations: (family, code, settings passed as -var, description).
 # dsph: one option changed at a time from the keyword defaults of
 # pair_style dsph/solid (hfac 1.25, cubic, visc 1 1, artstress 0.3 4,
-# formulation plain, neigh half).
+# formulation plain, neigh half), which are passed explicitly (the inputs'
+# own index values follow the examples, e.g. in.sa_plate: h = dx, artstress off).
+KEYWORD_DEFAULTS = {"hfac": "1.25", "kernel": "cubic", "visc": "1.0 1.0", "art": "0.3 4", "form": "plain",
+                    "neigh": "half"}
 DSPH = [
     ("defaults", {}, "keyword defaults: cubic, h 1.25 dx, artstress 0.3 4, plain, half"),
     ("art off", {"art": "off"}, "artstress off"),
@@ -96,9 +99,9 @@ SUM_COLUMNS = ["problem", "family", "code", "res", "N", "steps", "signed_error",
 def configs(problems, fine):
     out = []
     for prob in problems:
-        fam = [(f, "dsph", v, d) for f, v, d in DSPH]
+        fam = [(f, "dsph", dict(KEYWORD_DEFAULTS, **v), d) for f, v, d in DSPH]
         if prob == "wave":
-            fam += [(f, "dsph", v, d) for f, v, d in WAVE_ONLY]
+            fam += [(f, "dsph", dict(KEYWORD_DEFAULTS, **v), d) for f, v, d in WAVE_ONLY]
         fam += [(f, "ulsph", v, d) for f, v, d in ULSPH]
         if prob == "wave":
             fam += [(f, "ulsph", v, d) for f, v, d in ULSPH_WAVE]
@@ -262,8 +265,10 @@ def table(rows):
               "1-min load average %.1f-%.1f)" % (prob, len(rs), min(cp), max(cp), statistics.median(cp), min(ld), max(ld)))
 
 
-COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink",
-           "tab:olive", "tab:cyan", "navy", "gold", "lime", "magenta", "teal", "salmon", "grey"]
+# 20 distinct colours (tab20, dark and light alternating); a family keeps its colour in both panels
+COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#b8006e", "#bcbd22",
+           "#17becf", "#000080", "#ffbb78", "#98df8a", "#ff9896", "#c5b0d5", "#c49c94", "#f7b6d2", "#dbdb8d",
+           "#9edae5", "#aec7e8"]
 MARKERS = {"dsph": "o", "ulsph": "s", "tlsph": "^"}
 
 
@@ -300,6 +305,10 @@ def plot(rows, png):
             ax.plot(xs, ys, color="black", lw=2.5, alpha=0.35, zorder=0, label="Pareto front")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
+        ax.yaxis.set_major_locator(FixedLocator([0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50]))
+        ax.yaxis.set_minor_locator(NullLocator())
+        ax.yaxis.set_major_formatter(FuncFormatter(lambda y, _: "%g" % y))
         ax.set_xlabel("loop CPU time on one core [s] (LAMMPS Loop time x %CPU, median)")
         if prob == "plate":
             ax.set_ylabel("|period error| vs thin-plate theory [%]")
@@ -309,12 +318,12 @@ def plot(rows, png):
             ax.set_title("P-wave, 4 periods (labels: particles per wavelength)")
         ax.grid(True, which="both", alpha=0.3)
     # one legend for both panels (a family has the same colour in both)
-    handles, labels = {}, []
+    handles = {}
     for ax in axes[0]:
         for h, l in zip(*ax.get_legend_handles_labels()):
-            if l not in handles:
-                handles[l] = h
-                labels.append(l)
+            handles.setdefault(l, h)
+    labels = [("%s: %s" % (c, f) if c == "dsph" else f) for c, f in fams] + ["Pareto front"]
+    labels = [l for l in labels if l in handles]
     fig.legend([handles[l] for l in labels], labels, loc="center right", fontsize=7.5,
                title="code: configuration", title_fontsize=8)
     fig.tight_layout(rect=(0, 0, 1.0 - 3.0 / (6.5 * len(probs) + 3.2), 1))
@@ -328,7 +337,7 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--no-fine", action="store_true", help="skip the plate at nh = %s" % FINE_RES)
     ap.add_argument("--fine-repeat", type=int, default=1, help="repeats of the plate runs at nh = %s" % FINE_RES)
-    ap.add_argument("--only", default="", help="comma-separated families to run (default all)")
+    ap.add_argument("--only", default="", help="families to run, separated by semicolons (names contain commas; default all)")
     ap.add_argument("--lmp", default=os.path.join(CACHE, "lammps-plugin", "bin", "lmp"))
     ap.add_argument("--plugin-so", default=os.path.join(REPO, "build", "dsphplugin.so"))
     ap.add_argument("--runs-csv", default=os.path.join(HERE, "speed_accuracy_runs.csv"))
@@ -347,7 +356,7 @@ def main():
         a.lmp = exe
         cs = configs(a.problems.split(","), not a.no_fine)
         if a.only:
-            keep = a.only.split(",")
+            keep = [x.strip() for x in a.only.split(";")]
             cs = [c for c in cs if c["family"] in keep]
         new = not os.path.exists(a.runs_csv)
         with open(a.runs_csv, "a", newline="") as f:
