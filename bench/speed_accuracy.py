@@ -18,8 +18,8 @@ Problems (inputs bench/in.sa_wave, bench/in.sa_plate):
 Each run writes its modal velocity; the period is 2 (t_last - t_first) /
 (n - 1) over its n zero crossings (linear interpolation), as in the
 examples. Time: LAMMPS' Loop time (wall) and Loop time x '% CPU use' (the
-CPU time of the loop, which is what the run costs on an idle core when
-other processes share the core). Runs are interleaved (all
+CPU time of the loop: an estimate of what the run costs on an idle core
+when other processes share the core). Runs are interleaved (all
 configurations, then again) and the medians kept. Every run is appended to
 bench/speed_accuracy_runs.csv as it ends; the summary (one row per
 configuration and resolution) goes to bench/speed_accuracy.csv and the
@@ -86,8 +86,10 @@ TLSPH = [
 RES = {"wave": [20, 40, 80, 160], "plate": [8, 10]}
 RESVAR = {"wave": "ppw", "plate": "nh"}
 # finer plate resolutions (cost ~ nh^3), run --fine-repeat times: nh 14 for all
-# configurations, nh 20 for the few that lead at nh 14
-PLATE_FINE = [(14, None), (20, ["defaults", "art off, h dx", "art off, corrected, h dx"])]
+# configurations, nh 20 for the defaults and the leaders at nh 14, nh 28 for
+# the plate's front (dsph/solid corrected, h = dx) against smd/tlsph
+PLATE_FINE = [(14, None), (20, ["defaults", "art off, h dx", "art off, corrected, h dx", "tlsph, h dx"]),
+              (28, ["art off, corrected, h dx"])]
 FINE_RES = [r for r, _ in PLATE_FINE]
 
 RUN_COLUMNS = ["problem", "family", "code", "res", "repeat", "N", "steps", "dt", "crossings", "measured",
@@ -338,6 +340,7 @@ def main():
     ap.add_argument("--no-fine", action="store_true", help="skip the plate at nh = %s" % FINE_RES)
     ap.add_argument("--fine-repeat", type=int, default=1, help="repeats of the plate runs at nh = %s" % FINE_RES)
     ap.add_argument("--only", default="", help="families to run, separated by semicolons (names contain commas; default all)")
+    ap.add_argument("--res", default="", help="resolutions to run, comma-separated (default all)")
     ap.add_argument("--lmp", default=os.path.join(CACHE, "lammps-plugin", "bin", "lmp"))
     ap.add_argument("--plugin-so", default=os.path.join(REPO, "build", "dsphplugin.so"))
     ap.add_argument("--runs-csv", default=os.path.join(HERE, "speed_accuracy_runs.csv"))
@@ -358,6 +361,8 @@ def main():
         if a.only:
             keep = [x.strip() for x in a.only.split(";")]
             cs = [c for c in cs if c["family"] in keep]
+        if a.res:
+            cs = [c for c in cs if str(c["res"]) in a.res.split(",")]
         new = not os.path.exists(a.runs_csv)
         with open(a.runs_csv, "a", newline="") as f:
             w = csv.DictWriter(f, fieldnames=RUN_COLUMNS)
