@@ -29,8 +29,11 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+_here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, _here)
+sys.path.insert(0, os.path.join(_here, os.pardir, "bench"))
 from koyna_metrics import cycle_mean, read_series  # noqa: E402
+from run_bench import parse_log  # noqa: E402  (LAMMPS log: loop time, ranks, CPU use)
 
 TOL = 0.05
 FMAX = 50.0
@@ -53,13 +56,9 @@ def log_facts(tag):
     if m:
         out["label"] = "base {:g} x {:g} m, sides {}".format(float(m.group(1)), float(m.group(2)), m.group(3))
         out["dam"], out["base"], out["ground"] = (int(m.group(k)) for k in (4, 5, 6))
-    loops = re.findall(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps", text, re.M)
-    if loops:
-        out["loop"] = float(loops[-1][0])
-        out["procs"] = int(loops[-1][1])
-    cpu = re.findall(r"^(\S+)% CPU use", text, re.M)
-    if cpu:
-        out["cpu"] = float(cpu[-1])
+    runs, _ = parse_log(tag + ".log")
+    if runs:
+        out["loop"], out["procs"], out["cpu"] = runs[-1]["loop"], runs[-1]["procs"], runs[-1]["cpu"]
     return out
 
 
