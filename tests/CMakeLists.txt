@@ -45,9 +45,16 @@ if(TARGET dsphplugin_2025)
   list(APPEND DSPH_TEST_ENV "DSPH_PLUGIN_SO_2025=$<TARGET_FILE:dsphplugin_2025>")
 endif()
 
+# Each test runs through the launcher in lmprun.py with a fresh private
+# TMPDIR in the build tree (tmp/<name>, wiped before the test, removed when it
+# passes): a test cannot read what an earlier run left in a shared temporary
+# folder, and the helpers fail a run that works in the source tree or whose
+# relative paths lead out of its temporary copy.
 function(dsph_lammps_test name script)
   add_test(NAME lammps.${name}
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lammps/${script} ${ARGN}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lammps/lmprun.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/tmp/${name}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/lammps/${script} ${ARGN}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(lammps.${name} PROPERTIES ENVIRONMENT "${DSPH_TEST_ENV}" LABELS lammps
                        TIMEOUT 600)

@@ -4,10 +4,9 @@ library plus the package) and compare every number they print."""
 
 import os
 import shutil
-import tempfile
 import time
 
-from lmprun import run, check, fail, thermo, verify_lines, SOURCE_DIR, LMP
+from lmprun import run, check, fail, thermo, verify_lines, example_tree as copy_tree, SOURCE_DIR, LMP
 
 CACHE = os.environ.get("DSPH_CACHE", "/var/cache/damage-sph")
 
@@ -22,12 +21,7 @@ EXAMPLES = [("absorb", "in.absorb"), ("energy", "in.energy"), ("gradykipp", "in.
 def example_tree():
     """A copy of examples/ with potentials/ and data/ beside it, so that the
     inputs' relative paths work and their outputs stay out of the repository."""
-    top = tempfile.mkdtemp(prefix="dsph_2025_")
-    shutil.copytree(os.path.join(SOURCE_DIR, "examples"), os.path.join(top, "examples"),
-                    ignore=shutil.ignore_patterns("koyna", "log.*", "*.dump", "*.png", "*.dat"))
-    for d in ("potentials", "data"):
-        os.symlink(os.path.join(SOURCE_DIR, d), os.path.join(top, d))
-    return top
+    return copy_tree(exclude=("koyna",))
 
 
 def close(a, b):

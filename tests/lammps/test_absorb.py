@@ -32,10 +32,10 @@ import os
 import sys
 import tempfile
 
-from lmprun import run, verify_lines, check, fail, SOURCE_DIR
+from lmprun import run, verify_lines, check, fail, example_copy
 from dsph_inputs import material, SOLIDS
 
-EX = os.path.join(SOURCE_DIR, "examples", "absorb")
+EX = example_copy("absorb")    # the inputs run in a temporary copy of examples/absorb
 steel = material("steel_like")
 RHO, K, G = steel["rho0"], steel["K"], steel["G"]
 CP = math.sqrt((K + 4.0 * G / 3.0) / RHO)

@@ -26,10 +26,10 @@ density rate -rho tr(L B^-1) (doc/validation/corrected.md has the tables).
 """
 
 import os
-from lmprun import run, thermo, check, verify_lines, SOURCE_DIR
+from lmprun import run, thermo, check, verify_lines, example_copy, SOURCE_DIR
 
 pot = os.path.join(SOURCE_DIR, "potentials", "test_solids.dsph")
-energy_dir = os.path.join(SOURCE_DIR, "examples", "energy")
+energy_dir = example_copy("energy")    # in.energy runs in a temporary copy
 
 # --- 1. energy drift of the free block ---------------------------------------
 TOL_DRIFT = 2.5e-4

@@ -34,7 +34,7 @@ def attempt(lines, name, np=1, expect_fail=True):
     path = os.path.join(d, "bad.dsph")
     with open(path, "w") as f:
         f.write(HEADER + lines)
-    return run(INPUT.format(file=path, name=name), np=np, cwd=d, expect_fail=expect_fail, timeout=60)
+    return run(INPUT.format(file=path, name=name), np=np, cwd=d, expect_fail=expect_fail)
 
 
 def error_line(out):

@@ -72,7 +72,7 @@ run 0 post no
 
 def forces(D, art):
     d = tempfile.mkdtemp(prefix="dsph_dcol_")
-    run(INPUT.format(dx=DX, mass=MASS, hfac=HFAC, art=art, pot=POT, rho=repr(RHO), D=D), cwd=d, timeout=60)
+    run(INPUT.format(dx=DX, mass=MASS, hfac=HFAC, art=art, pot=POT, rho=repr(RHO), D=D), cwd=d)
     with open(os.path.join(d, "forces.dump")) as f:
         lines = f.read().splitlines()
     start = [i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][0]
@@ -187,7 +187,7 @@ for D in (0.0, 0.5, 1.0):
     d = tempfile.mkdtemp(prefix="dsph_rot_")
     from lmprun import thermo
     last = thermo(run(ROT.format(dx=DX, mass=MASS, hfac=HFAC, pot=POT, dt=DT_ROT, s0=S0, D=D, omega=OMEGA, n=NROT),
-                      cwd=d, timeout=60))[-1][-1]
+                      cwd=d))[-1][-1]
     sxx, syy, sxy, vm, smax, smax_d = (last["c_c[%d]" % i] for i in range(1, 7))
     theta_s = 0.5 * math.atan2(sxy, 0.5 * (sxx - syy))
     states[D] = (sxx, syy, sxy)

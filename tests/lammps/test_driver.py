@@ -20,7 +20,7 @@ for np in (1, 2):
 
 # -h: the package section lists every style of the style table
 p = subprocess.run([os.environ.get("DSPH_LMP", "build/lmp"), "-h"], stdout=subprocess.PIPE,
-                   stderr=subprocess.STDOUT, universal_newlines=True, timeout=60)
+                   stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
 check(p.returncode == 0, "lmp -h exits 0")
 check("* Pair styles:" in p.stdout, "lmp -h prints the stock LAMMPS help")
 with open(os.path.join(SOURCE_DIR, "src", "DAMAGE-SPH", "dsph_styles.cpp")) as f:

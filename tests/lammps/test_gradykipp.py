@@ -20,7 +20,7 @@ POT = os.path.join(SOURCE_DIR, "potentials", "test_solids.dsph")
 def gk(**variables):
     v = {"pot": POT}
     v.update(variables)
-    return verify_lines(run(EXAMPLE, variables=v, timeout=120))
+    return verify_lines(run(EXAMPLE, variables=v))
 
 
 # ---- the example's material constants are those of the materials file ----

@@ -16,10 +16,10 @@ principal stress is compressive in both."""
 
 import os
 
-from lmprun import run, verify_lines, check, fail, SOURCE_DIR
+from lmprun import run, verify_lines, check, fail, example_copy, SOURCE_DIR
 from dsph_inputs import material
 
-EX = os.path.join(SOURCE_DIR, "examples", "gravity")
+EX = example_copy("gravity")    # in.gravity runs in a temporary copy
 KOYNA = os.path.join(SOURCE_DIR, "potentials", "koyna.dsph")
 conc = material("concrete", KOYNA)
 with open(KOYNA) as f:

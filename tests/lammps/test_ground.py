@@ -19,10 +19,10 @@ import re
 import shutil
 import tempfile
 
-from lmprun import run, check, fail, verify_lines, thermo, SOURCE_DIR
+from lmprun import run, check, fail, verify_lines, thermo, example_copy, SOURCE_DIR
 from dsph_inputs import ground_input as base_input, SOLIDS
 
-SHAKE_DIR = os.path.join(SOURCE_DIR, "examples", "shake")
+SHAKE_DIR = example_copy("shake")    # in.shake runs in a temporary copy
 ELCENTRO = os.path.join(SOURCE_DIR, "data", "accelerograms", "elcentro_1940_ns.at2")
 G0 = 9.80665
 

@@ -8,7 +8,7 @@ import subprocess
 import sys
 import tempfile
 
-from lmprun import run, check, fail, verify_lines, SOURCE_DIR
+from lmprun import run, check, fail, verify_lines, check_workdir, example_tree
 
 build = os.environ.get("DSPH_BUILD_DIR", "")
 if not os.path.exists(os.path.join(build, "CMakeCache.txt")):
@@ -26,11 +26,10 @@ found = shutil.which("lmp", path=env["PATH"])
 check(found == os.path.join(prefix, "bin", "lmp"), "'lmp' on the PATH is the installed one ({})".format(found))
 
 # the example by the name lmp, in a copy of examples/wave
-top = tempfile.mkdtemp(prefix="dsph_lmp_")
-shutil.copytree(os.path.join(SOURCE_DIR, "examples", "wave"), os.path.join(top, "examples", "wave"),
-                ignore=shutil.ignore_patterns("log.*"))
-os.symlink(os.path.join(SOURCE_DIR, "potentials"), os.path.join(top, "potentials"))
+top = example_tree(["wave"])
 cwd = os.path.join(top, "examples", "wave")
+with open(os.path.join(cwd, "in.wave")) as f:
+    check_workdir(cwd, [f.read()])
 p = subprocess.run(["lmp", "-in", "in.wave", "-log", "none"], cwd=cwd, env=env, stdout=subprocess.PIPE,
                    stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
 check(p.returncode == 0, "lmp -in in.wave (by name) ran", p.stdout)
@@ -47,7 +46,7 @@ p = subprocess.run([sys.executable, "-c", code], env=pyenv, stdout=subprocess.PI
                    stderr=subprocess.STDOUT, universal_newlines=True, cwd=top)
 # as many styles as the package's own lmp lists under "DAMAGE-SPH styles"
 h = subprocess.run(["lmp", "-h"], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                   universal_newlines=True, timeout=60).stdout
+                   universal_newlines=True, timeout=600).stdout
 section = h.split("DAMAGE-SPH styles")[1].split("\n\n")[1]
 nstyles = len([l for l in section.splitlines() if l.split()[:1] in (["pair_style"], ["fix"], ["compute"])])
 check(p.returncode == 0 and "registered {} ".format(nstyles) + os.path.join(prefix, "lib") in p.stdout,

@@ -6,7 +6,7 @@ the warning when the damage cap was active in a run."""
 import math
 import os
 import tempfile
-from lmprun import run, thermo, check, rel, SOURCE_DIR
+from lmprun import run, thermo, check, rel, example_copy, SOURCE_DIR
 
 pot = os.path.join(SOURCE_DIR, "potentials", "test_solids.dsph")
 K, G, RHO0 = 16.7e9, 8.1e9, 2400.0
@@ -114,7 +114,7 @@ check(abs(med / (det * math.log(2) ** (1 / 6.0)) - 1) < 0.1,
       "flaws: median threshold {:.4g} ~ (ln 2)^(1/m) (Vk)^(-1/m) = {:.4g}".format(med, det * math.log(2) ** (1 / 6.0)))
 
 # --- damage cap: reported at the end of the run ------------------------------
-ex = os.path.join(SOURCE_DIR, "examples", "gradykipp")
+ex = example_copy("gradykipp")    # in.gradykipp runs in a temporary copy
 out = run(os.path.join(ex, "in.gradykipp"), cwd=ex, variables={"dtfrac": 1.0})
 check("the damage increment was capped" in out, "capped damage steps are reported in the log")
 out = run(os.path.join(ex, "in.gradykipp"), cwd=ex)

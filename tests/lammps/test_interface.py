@@ -21,10 +21,10 @@
 
 import os
 
-from lmprun import run, verify_lines, check, fail, SOURCE_DIR
+from lmprun import run, verify_lines, check, fail, example_copy, SOURCE_DIR
 from dsph_inputs import material
 
-EX = os.path.join(SOURCE_DIR, "examples", "interface")
+EX = example_copy("interface")    # the inputs run in a temporary copy
 KOYNA = os.path.join(SOURCE_DIR, "potentials", "koyna.dsph")
 conc = material("concrete_elastic", KOYNA)
 bas = material("basalt", KOYNA)

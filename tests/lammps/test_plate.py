@@ -18,10 +18,10 @@ every growing mode)."""
 
 import math
 import os
-from lmprun import run, verify_lines, check, SOURCE_DIR
+from lmprun import run, verify_lines, check, example_copy
 from dsph_inputs import material
 
-here = os.path.join(SOURCE_DIR, "examples", "plate")
+here = example_copy("plate")    # in.plate runs in a temporary copy
 MAT, L, H = "plate_gms", 0.2, 0.02
 m = material(MAT)
 E = 9.0 * m["K"] * m["G"] / (3.0 * m["K"] + m["G"])
@@ -31,7 +31,7 @@ T = 2.0 * math.pi / math.sqrt(E * H ** 2 * k ** 4 / (12.0 * m["rho0"] * (1.0 - n
 
 res = {}
 for nh in (10, 14):
-    out = run(os.path.join(here, "in.plate"), cwd=here, timeout=300,
+    out = run(os.path.join(here, "in.plate"), cwd=here,
               variables={"nh": nh, "periods": 0.5, "mat": MAT, "L": L, "H": H})
     v = verify_lines(out).get("plate_period")
     check(v is not None, "nh={} prints a VERIFY plate_period line".format(nh), out)

@@ -24,7 +24,7 @@ common = {"dx": 0.002, "tend": 0.05, "threshold": THRESHOLD, "writedata": "no", 
 res = {}
 t0 = time.time()
 for tag, art in (("art", "0.3 4"), ("noart", "off")):
-    out = run(inp, variables=dict(common, art=art), timeout=300)
+    out = run(inp, variables=dict(common, art=art))
     v = verify_lines(out).get("rings_instability")
     check(v is not None, "{}: in.rings printed VERIFY rings_instability".format(tag), out)
     print("{}: {}".format(tag, " ".join("{}={}".format(k, x) for k, x in v.items())))

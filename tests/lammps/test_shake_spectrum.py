@@ -7,16 +7,16 @@ which then is the top peak, with 2f still among the peaks."""
 
 import os
 import re
-from lmprun import run, check, SOURCE_DIR
+from lmprun import run, check, example_copy
 
-ex = os.path.join(SOURCE_DIR, "examples", "shake")
+ex = example_copy("shake")    # in.shake runs in a temporary copy, its spectra land there
 F = 10.0
 
 
 def peaks(start):
     out = run(os.path.join(ex, "in.shake"), cwd=ex,
               variables={"start": start, "spectrum": "yes", "tend": 1.0,
-                         "specfile": os.path.join(os.getcwd(), "spectrum_{}.dat".format(start))})
+                         "specfile": os.path.join(ex, "spectrum_{}.dat".format(start))})
     df = float(re.search(r"df = ([0-9.eE+-]+) Hz", out).group(1))
     found = [float(x) for x in re.findall(r"c_keb peak \d+: frequency ([0-9.eE+-]+) Hz", out)]
     check(len(found) >= 3, "start {}: {} peaks listed (df = {:.4g} Hz)".format(start, len(found), df))

@@ -84,7 +84,7 @@ def read_dump(path):
 
 def spall(np):
     d = tempfile.mkdtemp(prefix="dsph_spall_")
-    out = run(EXAMPLE, np=np, cwd=d, timeout=300,
+    out = run(EXAMPLE, np=np, cwd=d,
               variables={"pot": POT, "ny": 4, "png": "no", "dump": "yes"})
     return verify_lines(out), read_dump(os.path.join(d, "dump.spall"))
 

@@ -26,16 +26,20 @@ by round-off):
 import os
 import sys
 
-from lmprun import check, SOURCE_DIR
+from lmprun import check, example_tree, SOURCE_DIR
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tools"))
 import stability_map as sm  # noqa: E402
+
+# the map runs its inputs in ROOT/examples/<problem>: a temporary copy of
+# the folders it needs, not the repository
+sm.ROOT = example_tree(["energy", "rings", "stability"])
 
 LMP = os.environ.get("DSPH_LMP", os.path.join(SOURCE_DIR, "build", "lmp"))
 
 
 def point(problem, method, cfl, y, expected):
-    r = sm.run_point(problem, method, cfl, y, timeout=120, lmp=LMP)
+    r = sm.run_point(problem, method, cfl, y, lmp=LMP)
     desc = "%s: class %s (growth %s, clumped %s, dmax %s, error %s)" % (
         sm.key(problem, method, cfl, y), r["class"], r["energy_growth"], r["clumped_max"],
         r["dmax"], r["error"])

@@ -9,10 +9,10 @@ wavelength, energy drift 3.87e-4 and largest excursion 5.27e-4; each is
 checked at 1.5 times the measured value."""
 
 import os
-from lmprun import run, verify_lines, thermo, check, rel, SOURCE_DIR
+from lmprun import run, verify_lines, thermo, check, rel, example_tree
 from dsph_inputs import material
 
-ex = os.path.join(SOURCE_DIR, "examples")
+ex = os.path.join(example_tree(["wave", "energy"]), "examples")    # temporary copies
 steel = material("steel_like")
 
 
