@@ -14,7 +14,7 @@ pattern, 20 particles per wavelength, 200 steps):
   direction) equals -sum m g.x computed independently with compute reduce
   and the fixes' own energies, the `origin` keyword shifts it by -M g.origin,
   total = KE + elastic + PE, and that total is conserved while gravity does
-  work (measured 2.9e-6 of the PE drop; checked at 1e-3);
+  work (measured 1.8e-6 of the PE drop; checked at 5e-6);
 - two MPI ranks give the same vector as one;
 - with fix dsph/ground shaking the base of a free block under gravity and
   viscosity, c_E[5] equals the work integrated here, with the trapezoidal
@@ -22,7 +22,7 @@ pattern, 20 particles per wavelength, 200 steps):
   the ground layer (compute reduce): P = (M_g a_g - F_g) . v_g (measured
   1.2e-6 apart: the time discretisation of the trapezoid; checked at 5e-6),
   and the balance KE + elastic + PE + dissipated - work is conserved
-  (measured 7e-6 of the work over 500 steps; checked at 1e-4);
+  (measured 2.2e-6 of the work over 500 steps; checked at 1e-5);
 - bad arguments and a missing pair style stop with errors that name the
   command."""
 
@@ -195,7 +195,8 @@ drop = rows_g[0]["c_E[3]"] - rows_g[-1]["c_E[3]"]
 check(drop > 2.0 * rows_g[0]["c_E[1]"], "gravity does work: PE falls by {:.4g}, KE rises by {:.4g}".format(drop, gain))
 tot = [r["c_E[7]"] for r in rows_g]
 exc = excursion(tot, drop)
-check(exc < 1e-3, "KE + elastic + PE conserved under gravity: excursion {:.2e} of the PE drop".format(exc))
+check(exc < 5e-6, "KE + elastic + PE conserved under gravity: excursion {:.2e} of the PE drop (< 5e-6, "
+      "measured 1.8e-6)".format(exc))
 
 # --- work of fix dsph/ground closes the balance ---------------------------
 GROUND = """units si
@@ -239,7 +240,8 @@ check(rel(work, wtrap) < 5e-6, "c_E[5] = {:.10g} J is the work integrated from t
       "the force on the ground, {:.10g} J (rel {:.2e} < 5e-6)".format(work, wtrap, rel(work, wtrap)))
 bal = [r["v_bal"] for r in rows_w]
 exc = excursion(bal, work)
-check(exc < 1e-4, "KE + elastic + PE + dissipated - work conserved: excursion {:.2e} of the work".format(exc))
+check(exc < 1e-5, "KE + elastic + PE + dissipated - work conserved: excursion {:.2e} of the work (< 1e-5, "
+      "measured 2.2e-6)".format(exc))
 
 # --- errors ----------------------------------------------------------------
 HEAD = SETUP.replace("${visc}", "off")

@@ -11,21 +11,24 @@ as a rigid body to (5/300)^2 = 3e-4.
 1. driven at a_g = 1 m/s^2 sin(2 pi 5 Hz t): least-squares gains over the
    first half period (0.1 s, 200 samples) against a_g:
    - total hydrodynamic force (fix vector 3) = -(7/12) rho_w H_w^2 a_g
-     (normal -x: a_n = -a_x), to < 1 % (measured 0.07 %);
+     (normal -x: a_n = -a_x), to < 0.3 % (measured 0.071 %);
    - the pressure of every face particle, F_d / (dx x 1 m), against
-     Westergaard's parabola averaged over the particle's strip, to < 1 %
+     Westergaard's parabola averaged over the particle's strip, to < 0.4 %
      (measured: 0.14 % at worst);
      the particles above the water carry nothing;
-   - the resultant at 0.4 H_w (moment / force), to < 1 %;
+   - the resultant at 0.4 H_w (moment / force), to < 0.4 % (measured
+     0.12 %);
    - independently of the fix's own books, the force the ground must exert
      to drive the block, -R_x (fix dsph/ground vector 2), is
-     (M_block + (7/12) rho_w H_w^2) a_g: the water's share to < 1 %
+     (M_block + (7/12) rho_w H_w^2) a_g: the water's share to < 0.3 %
      (measured 0.11 %). With added_mass no the same check gives the block
      alone (the water's share < 1 % of the Westergaard mass), so it fails
      when the added mass does not act.
 2. hydrostatic, block held and damped to rest: the ground reaction is
-   rho_w g H_w^2 / 2 to < 1 % (measured 9e-9), the lumped force (vector 4)
-   to 1e-12, its resultant at H_w/3 to < 1 %.
+   rho_w g H_w^2 / 2 to < 3e-8 (measured 8.8e-9), the lumped force (vector
+   4) to 1e-12, its resultant at H_w/3 to < 0.6 % (measured 0.21 %: the
+   strip lumping on a 0.5 m spacing).
+   (Each tolerance about 3 times the measured error.)
 3. energy, block held, load applied suddenly, no damping:
    W_h = d(KE + E_el) + KE_water + E_visc to 5 times the measured residual
    (1.1e-4 of W_h at dt 2.5e-5 s; it falls as dt^2); leaving out KE_water
@@ -52,6 +55,10 @@ MA_WESTERGAARD = 7.0 / 12.0 * RHO_W * HW ** 2    # 35036 kg per metre of face
 FH_HYDROSTATIC = 0.5 * RHO_W * G * HW ** 2       # 294607 N per metre
 
 tmp = tempfile.mkdtemp(prefix="dsph_reservoir_")
+
+# tolerances, about 3 x the errors measured (in the docstring)
+TOL_FORCE, TOL_PRESSURE, TOL_RESULTANT, TOL_REACTION = 3e-3, 4e-3, 4e-3, 3e-3
+TOL_HYDRO_REACTION, TOL_HYDRO_RESULTANT = 3e-8, 6e-3
 
 
 def block(ground_fix, reservoir_args, dt, nsteps, extra="", before="", after_run=""):
@@ -150,17 +157,17 @@ check(abs(masum[-1] / MA_WESTERGAARD - 1.0) < 1e-12,
       "lumped added mass {:.9g} kg = (7/12) rho_w H_w^2 = {:.9g} kg per metre".format(
           masum[-1], MA_WESTERGAARD), out)
 cF = gain(fd[sel], ag[sel])
-check(abs(-cF / MA_WESTERGAARD - 1.0) < 0.01,
-      "hydrodynamic force / a_g = {:.6g} kg, Westergaard -(7/12) rho_w H_w^2 = {:.6g} kg ({:+.2%}, tolerance 1 %)"
-      .format(cF, -MA_WESTERGAARD, -cF / MA_WESTERGAARD - 1.0), out)
+check(abs(-cF / MA_WESTERGAARD - 1.0) < TOL_FORCE,
+      "hydrodynamic force / a_g = {:.6g} kg, Westergaard -(7/12) rho_w H_w^2 = {:.6g} kg ({:+.2e}, tolerance {})"
+      .format(cF, -MA_WESTERGAARD, -cF / MA_WESTERGAARD - 1.0, TOL_FORCE), out)
 zres = gain(md[sel], ag[sel]) / cF
-check(abs(zres / (0.4 * HW) - 1.0) < 0.01,
-      "resultant of the hydrodynamic force at {:.4f} m, Westergaard 0.4 H_w = {:.4f} m ({:+.2%}, tolerance 1 %)"
-      .format(zres, 0.4 * HW, zres / (0.4 * HW) - 1.0))
+check(abs(zres / (0.4 * HW) - 1.0) < TOL_RESULTANT,
+      "resultant of the hydrodynamic force at {:.4f} m, Westergaard 0.4 H_w = {:.4f} m ({:+.2e}, tolerance {})"
+      .format(zres, 0.4 * HW, zres / (0.4 * HW) - 1.0, TOL_RESULTANT))
 cR = gain(-rx[sel], ag[sel])
-check(abs((cR - M_BLOCK) / MA_WESTERGAARD - 1.0) < 0.01,
-      "ground reaction / a_g = {:.6g} kg = block {:.6g} kg + water {:.6g} kg (Westergaard {:.6g} kg, {:+.2%}, tolerance 1 %)"
-      .format(cR, M_BLOCK, cR - M_BLOCK, MA_WESTERGAARD, (cR - M_BLOCK) / MA_WESTERGAARD - 1.0), out)
+check(abs((cR - M_BLOCK) / MA_WESTERGAARD - 1.0) < TOL_REACTION,
+      "ground reaction / a_g = {:.6g} kg = block {:.6g} kg + water {:.6g} kg (Westergaard {:.6g} kg, {:+.2e}, tolerance {})"
+      .format(cR, M_BLOCK, cR - M_BLOCK, MA_WESTERGAARD, (cR - M_BLOCK) / MA_WESTERGAARD - 1.0, TOL_REACTION), out)
 
 rows = face_frames(os.path.join(cwd, "drive_face.dump"))
 agf = ag[: len(next(iter(rows.values()))[2])]
@@ -177,9 +184,9 @@ for i, (y, ma, fdi) in sorted(rows.items(), key=lambda kv: kv[1][0]):
     nwet += 1
     p_per_a = -gain(fdi[agf != 0], agf[agf != 0]) / DX
     worst = max(worst, abs(p_per_a / mam - 1.0))
-check(nwet == 16 and worst < 0.01,
+check(nwet == 16 and worst < TOL_PRESSURE,
       "pressure of each of the {} wet face particles against Westergaard's parabola (strip mean): "
-      "largest difference {:.2%} (tolerance 1 %)".format(nwet, worst))
+      "largest difference {:.2e} (tolerance {})".format(nwet, worst, TOL_PRESSURE))
 
 _, s0, _ = drive("drive_no_am", am="no")
 cR0 = gain(-s0[:, 3][s0[:, 1] != 0], s0[:, 1][s0[:, 1] != 0])
@@ -209,11 +216,12 @@ h = {k: float(v) for k, v in (tok.split("=") for tok in line[-1].split()[1:])}
 check(abs(h["F"] / FH_HYDROSTATIC - 1.0) < 1e-12,
       "lumped hydrostatic force {:.9g} N = rho_w g H_w^2/2 = {:.9g} N per metre".format(
           h["F"], FH_HYDROSTATIC), out)
-check(abs(h["R"] / FH_HYDROSTATIC - 1.0) < 0.01,
-      "at rest (KE {:.2g} J) the ground holds the block with {:.6g} N, rho_w g H_w^2/2 = {:.6g} N ({:+.2e}, tolerance 1 %)"
-      .format(h["KE"], h["R"], FH_HYDROSTATIC, h["R"] / FH_HYDROSTATIC - 1.0), out)
-check(abs(h["M"] / h["F"] / (HW / 3.0) - 1.0) < 0.01,
-      "resultant of the hydrostatic force at {:.4f} m, H_w/3 = {:.4f} m".format(h["M"] / h["F"], HW / 3.0))
+check(abs(h["R"] / FH_HYDROSTATIC - 1.0) < TOL_HYDRO_REACTION,
+      "at rest (KE {:.2g} J) the ground holds the block with {:.10g} N, rho_w g H_w^2/2 = {:.10g} N ({:+.2e}, tolerance {})"
+      .format(h["KE"], h["R"], FH_HYDROSTATIC, h["R"] / FH_HYDROSTATIC - 1.0, TOL_HYDRO_REACTION), out)
+check(abs(h["M"] / h["F"] / (HW / 3.0) - 1.0) < TOL_HYDRO_RESULTANT,
+      "resultant of the hydrostatic force at {:.4f} m, H_w/3 = {:.4f} m ({:+.2e}, tolerance {})".format(
+          h["M"] / h["F"], HW / 3.0, h["M"] / h["F"] / (HW / 3.0) - 1.0, TOL_HYDRO_RESULTANT))
 
 
 # --------------------------------------------------------------------------

@@ -93,7 +93,7 @@ check(len(rows) == NS // 2 + 1 and all(len(r) == 5 for r in rows),
       "{} rows of frequency + 4 PSD columns".format(len(rows)))
 check(abs(rows[1][0] - DF) < 1e-9 * DF and rows[0][0] == 0.0, "frequency column starts 0, df")
 kmax = max(range(1, len(rows)), key=lambda k: rows[k][1])
-check(kmax == 30, "largest PSD of v_s1 in bin 30 of the file (got {})".format(kmax))
+check(kmax == round(F_ON / DF), "largest PSD of v_s1 in bin {} of the file, the sine's (got {})".format(round(F_ON / DF), kmax))
 kmax = max(range(1, len(rows)), key=lambda k: rows[k][2])
 check(abs(rows[kmax][0] - F_OFF) <= DF, "largest PSD of v_s2 next to {:.6g} (bin {})".format(F_OFF, kmax))
 check(all(r[4] == 0.0 for r in rows), "constant value (temperature 0) has zero PSD")

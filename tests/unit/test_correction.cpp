@@ -118,6 +118,17 @@ double corner_det(int dim, double hfac)
       B[2] * (B[3] * B[7] - B[4] * B[6]);
 }
 
+// -W'(r)/r of the cubic spline (Monaghan & Lattanzio), written out here
+// from its textbook form rather than taken from dsph_kernel.h
+double spline_g(int dim, double h, double r)
+{
+  const double pi = 3.14159265358979323846;
+  const double sigma = dim == 2 ? 10.0 / (7.0 * pi * h * h) : 1.0 / (pi * h * h * h);
+  const double q = r / h;
+  const double dwdq = q < 1.0 ? -3.0 * q + 2.25 * q * q : (q < 2.0 ? -0.75 * (2.0 - q) * (2.0 - q) : 0.0);
+  return -sigma * dwdq / h / r;
+}
+
 TEST(Correction, LatticeCornersAreCorrected)
 {
   // measured: 2D 0.173 (h = dx) ... 0.093 (2 dx); 3D 0.044 ... 0.0074
@@ -125,8 +136,24 @@ TEST(Correction, LatticeCornersAreCorrected)
     EXPECT_GT(corner_det(2, hf), 5.0 * moment_det_min_formulation(2)) << hf;
     EXPECT_GT(corner_det(3, hf), 5.0 * moment_det_min_formulation(3)) << hf;
   }
-  EXPECT_NEAR(corner_det(2, 1.25), 0.141, 1e-3);
-  EXPECT_NEAR(corner_det(3, 2.0), 0.00738, 1e-4);
+  // The corner particle's moment by hand, neighbour by neighbour. 2D,
+  // h = 1.25 dx (support r < 2.5 dx): (1,0), (2,0), (1,1), (2,1) and their
+  // mirrors in x = y; B = [[a, b], [b, a]], det = a^2 - b^2.
+  {
+    const double h = 1.25, g1 = spline_g(2, h, 1.0), g2 = spline_g(2, h, 2.0),
+                 g11 = spline_g(2, h, std::sqrt(2.0)), g21 = spline_g(2, h, std::sqrt(5.0));
+    const double a = g1 * 1.0 + g2 * 4.0 + g11 * 1.0 + g21 * (4.0 + 1.0);
+    const double b = g11 * 1.0 + g21 * 2.0 * 2.0;
+    EXPECT_NEAR(corner_det(2, h), a * a - b * b, 1e-12 * a * a);
+  }
+  // 3D, h = dx (support r < 2 dx): (1,0,0), (1,1,0), (1,1,1) and their
+  // permutations; B = a I + b (J - I) with J all ones, det = (a - b)^2 (a + 2b).
+  {
+    const double h = 1.0, g1 = spline_g(3, h, 1.0), g2 = spline_g(3, h, std::sqrt(2.0)),
+                 g3 = spline_g(3, h, std::sqrt(3.0));
+    const double a = g1 + 2.0 * g2 + g3, b = g2 + g3;
+    EXPECT_NEAR(corner_det(3, h), (a - b) * (a - b) * (a + 2.0 * b), 1e-12 * a * a * a);
+  }
 }
 
 // A cloud of particles around a perturbed lattice: the corrected operators

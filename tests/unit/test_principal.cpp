@@ -249,7 +249,9 @@ TEST(Principal, MaxPrincipal)
 // The closed form (Eigen's computeDirect) against the Jacobi sweeps: the
 // same eigenvalues to rounding of |s|, the same spectral decomposition
 // (sum_k l_k e_k e_k^T, which does not depend on the basis chosen inside a
-// repeated eigenvalue), orthonormal vectors.
+// repeated eigenvalue), orthonormal vectors. The tensors composed from a
+// known spectrum (R diag(l) R^T) also check both solvers against that
+// spectrum, independently of each other.
 void direct(const double *s, double *e, double (*v)[3]) { principal_stress_direct(s, e, v); }
 const double kIdentity[6] = {1, 1, 1, 0, 0, 0};
 
@@ -259,19 +261,24 @@ TEST(Principal, DirectMatchesJacobi)
   const double spectra[][3] = {{3, 1, -2},   {5, 5, -1},   {2, -4, -4},     {7, 7, 7},
                                {1, 1e-9, 0}, {1, 0, 0},    {0, 0, 0},       {1e8, -1e8, 1},
                                {1, 1 + 1e-12, -1}, {-1e-3, 2e6, 2e6 + 1e-4}};
-  int n = 0;
   for (int t = 0; t < 3000; ++t) {
     double s[6];
-    if (t < 1000) {
+    double known[3] = {0, 0, 0};    // the spectrum s was composed from, sorted down
+    const bool composed = t >= 1000;
+    if (!composed) {
       const double mag = std::pow(10.0, 6.0 * urand());
       for (double &x : s) x = mag * urand();
     } else {
       double R[3][3];
       random_rotation(R);
       compose(R, spectra[t % 10], s);
+      for (int k = 0; k < 3; ++k) known[k] = spectra[t % 10][k];
+      std::sort(known, known + 3, [](double a, double b) { return a > b; });
     }
-    if (t % 7 == 3)    // shifted: nearly isotropic, the spread small against |s|
+    if (t % 7 == 3) {    // shifted: nearly isotropic, the spread small against |s|
       for (int k = 0; k < 6; ++k) s[k] += 1e4 * kIdentity[k];
+      for (double &l : known) l += 1e4;
+    }
     double ej[3], vj[3][3], ed[3], vd[3][3], lo[3];
     principal_stress_jacobi(s, ej, vj);
     principal_stress_direct(s, ed, vd);
@@ -294,7 +301,20 @@ TEST(Principal, DirectMatchesJacobi)
       }
     }
     for (int c = 0; c < 6; ++c) EXPECT_NEAR(pd[c], pj[c], 1e-12 * scale) << t << " " << c;
-    ++n;
+    // invariants, from s directly: trace and determinant
+    double m[3][3];
+    sym_to_matrix(s, m);
+    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+        m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+        m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    EXPECT_NEAR(ed[0] + ed[1] + ed[2], s[0] + s[1] + s[2], 1e-13 * scale) << t;
+    EXPECT_NEAR(ed[0] * ed[1] * ed[2], det, 1e-12 * scale * scale * scale) << t;
+    if (composed) {
+      // composing rounds s to ~1e-16 |s|: the eigenvalues move by as much
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(ed[k], known[k], 1e-13 * scale) << t << " " << k;
+        EXPECT_NEAR(ej[k], known[k], 1e-13 * scale) << t << " " << k;
+      }
+    }
   }
-  EXPECT_EQ(n, 3000);
 }
