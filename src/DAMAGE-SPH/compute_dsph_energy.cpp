@@ -15,7 +15,11 @@
 //              dsph/integrate)
 //   [9] Eabs: sum of compute_scalar() of all fix dsph/absorb, the energy the
 //              absorbing boundaries took out of the body;
-//              W = d[7] + [4] + [8] + [9] up to the model's residual
+//  [10] Evisc_g: artificial-viscosity dissipation booked to the group's
+//              particles (half of each pair's), accumulated
+//  [11] Efric: friction of the damaged phase (damage_stress degrade; whole
+//              system, from fix dsph/integrate);
+//              W = d[7] + [4] + [8] + [9] + [11] up to the scheme's residual
 // (sum_g: over the owned atoms of the compute group, then over ranks)
 
 #include "compute_dsph_energy.h"
@@ -27,7 +31,7 @@
 #include "domain.h"
 #include "dsph_args.h"
 #include "dsph_compat.h"
-#include "dsph_fracture_energy.h"
+#include "dsph_damaged_stress.h"
 #include "error.h"
 #include "fix.h"
 #include "force.h"
@@ -133,10 +137,12 @@ void ComputeDSPHEnergy::compute_vector()
   const double *rho = state.scalar(DSPHState::RHO);
   const double *D = state.scalar(DSPHState::DAMAGE);
   const double *vol0 = state.scalar(DSPHState::VOL0);
-  double **S = state.tensor(DSPHState::STRESS);
+  const double *evisc = state.scalar(DSPHState::EVISC);
+  double **S = state.tensor(DSPHState::STRESS), **Sr = state.tensor(DSPHState::RUBBLE);
+  const DSPH::DamagedStress model = pair->damaged_stress();
 
-  // local sums: KE, Eel, PE, sum V0 D, sum V0
-  double local[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  // local sums: KE, Eel, PE, sum V0 D, sum V0, viscous dissipation
+  double local[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double m = rmass ? rmass[i] : mass[type[i]];
@@ -155,12 +161,13 @@ void ComputeDSPHEnergy::compute_vector()
     if (!pair->handles_type(type[i]) || rho[i] <= 0.0) continue;
     const DSPH::Material &mat = pair->material_of_type(type[i]);
     const double P = DSPH::pressure_linear(rho[i], mat.rho0, mat.K);
-    local[1] += (m / rho[i]) * DSPH::damaged_energy_density(P, S[i], D[i], mat.K, mat.G);
+    local[1] += (m / rho[i]) * DSPH::acting_energy_density(model, P, S[i], Sr[i], D[i], mat.K, mat.G);
     local[3] += vol0[i] * D[i];
     local[4] += vol0[i];
+    local[5] += evisc[i];
   }
-  double all[5];
-  MPI_Allreduce(local, all, 5, MPI_DOUBLE, MPI_SUM, world);
+  double all[6];
+  MPI_Allreduce(local, all, 6, MPI_DOUBLE, MPI_SUM, world);
 
   double ground = 0.0, absorbed = 0.0;
   for (Fix *fix : DSPHCompat::fix_list(modify)) {
@@ -178,4 +185,6 @@ void ComputeDSPHEnergy::compute_vector()
   vector[TOTAL] = vector[KINETIC] + vector[ELASTIC] + vector[GRAVITY];
   vector[FRACTURE] = integrator->compute_vector(4);
   vector[ABSORBED] = absorbed;
+  vector[VISCOUS_GROUP] = all[5];
+  vector[FRICTION] = integrator->compute_vector(6);
 }

@@ -25,7 +25,7 @@ class ComputeDSPHEnergy : public Compute {
   // vector entries (0-based): c_ID[1] is KINETIC
   enum {
     KINETIC, ELASTIC, GRAVITY, DISSIPATED, GROUND_WORK, DAMAGE_FRACTION, TOTAL, FRACTURE,
-    ABSORBED, NVALUES
+    ABSORBED, VISCOUS_GROUP, FRICTION, NVALUES
   };
 
   ComputeDSPHEnergy(class LAMMPS *, int, char **);

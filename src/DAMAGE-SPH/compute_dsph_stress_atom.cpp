@@ -71,15 +71,19 @@ void ComputeDSPHStressAtom::compute_peratom()
     array_atom = values;
   }
   double *rho = state.scalar(DSPHState::RHO), *D = state.scalar(DSPHState::DAMAGE);
-  double **S = state.tensor(DSPHState::STRESS);
+  double **S = state.tensor(DSPHState::STRESS), **Sr = state.tensor(DSPHState::RUBBLE);
+  const DSPH::DamagedStress model = pair->damaged_stress();
   int *mask = atom->mask, *type = atom->type;
   for (int i = 0; i < atom->nlocal; ++i) {
     for (int k = 0; k < NCOLS; ++k) values[i][k] = 0.0;
     if (!(mask[i] & groupbit) || !pair->handles_type(type[i]) || rho[i] <= 0.0) continue;
     const DSPH::Material &mat = pair->material_of_type(type[i]);
     double sig[6];
-    DSPH::total_stress(DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i], sig);
-    if (damaged && D[i] > 0.0) DSPH::scale_tensile_principal(sig, 1.0 - D[i], sig);
+    const double P = DSPH::pressure_linear(rho[i], mat.rho0, mat.K);
+    if (damaged)
+      DSPH::acting_stress(model, P, S[i], Sr[i], D[i], sig);
+    else
+      DSPH::total_stress(P, S[i], sig);
     values[i][PRESSURE] = -(sig[0] + sig[1] + sig[2]) / 3.0;
     values[i][VON_MISES] = DSPH::von_mises(sig);
     values[i][SIGMA_MAX] = DSPH::max_principal(sig);

@@ -68,6 +68,26 @@ inline double damage_cuberoot_rate(double eps_eff, double eps_min, double alpha,
   return (m + 3.0) / 3.0 * std::cbrt(alpha) * std::pow(eps_eff, m / 3.0);
 }
 
+// Radius of a particle from its volume: a sphere in 3D, a disc of unit
+// thickness in 2D (plane strain: V is the area times 1 length unit).
+inline double particle_radius(double volume, int dimension)
+{
+  const double pi = 3.14159265358979323846;
+  if (!(volume > 0.0)) return 0.0;
+  return dimension == 2 ? std::sqrt(volume / pi) : std::cbrt(3.0 * volume / (4.0 * pi));
+}
+
+// A crack cannot cross a particle faster than it runs: d(D^{1/3})/dt is at
+// most C_g / R_s, R_s the particle radius (Benz & Asphaug 1994, 1995). The
+// Grady-Kipp rate grows like eps^{m/3} without bound, so without this the
+// growth of a strongly loaded particle is set by the time step alone.
+inline double crack_speed_limited_rate(double rate, double cg, double radius)
+{
+  if (!(radius > 0.0) || !(cg > 0.0)) return rate;
+  const double lim = cg / radius;
+  return rate < lim ? rate : lim;
+}
+
 // One step of the D^{1/3} integration:
 //   s = D^{1/3} + min(rate*dt, max_step);  D_new = min(s, 1)^3.
 // D never decreases (a negative rate*dt is ignored) and is capped at 1.

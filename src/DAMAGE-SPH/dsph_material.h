@@ -16,10 +16,17 @@
 
 namespace DSPH {
 
+// Coefficient of internal friction of damaged rock (Collins, Melosh &
+// Ivanov 2004 use 0.6); the 7th column of a materials line overrides it.
+constexpr double kDefaultFriction = 0.6;
+
 struct Material {
   std::string name;
   double rho0 = 0, K = 0, G = 0;    // reference density, bulk and shear modulus
   DamageParams damage;              // k, m, cg; inactive (damage-resistant) when k = m = 0
+  // friction coefficient of the fully damaged material (damage_stress
+  // degrade): its shear is at most mu times its pressure
+  double friction = kDefaultFriction;
 
   double longitudinal_speed() const { return std::sqrt((K + 4.0 * G / 3.0) / rho0); }
   double bulk_speed() const { return std::sqrt(K / rho0); }
@@ -27,14 +34,16 @@ struct Material {
 };
 
 // Build a material from the values of one file line after the name:
-// 3 values (rho0 K G), 5 (+ k m; cg defaults to 0.4 c_L) or 6 (+ cg).
+// 3 values (rho0 K G), 5 (+ k m; cg defaults to 0.4 c_L), 6 (+ cg) or 7
+// (+ the friction coefficient mu of the damaged material).
 // Returns an empty string when the line is valid, else what is wrong.
 inline std::string make_material(const std::string &name, const std::vector<double> &v,
                                  Material &mat)
 {
-  if (v.size() != 3 && v.size() != 5 && v.size() != 6)
+  if (v.size() != 3 && v.size() != 5 && v.size() != 6 && v.size() != 7)
     return "material " + name + " has " + std::to_string(v.size()) +
-        " values; expected 3 (rho0 K G), 5 (rho0 K G k m) or 6 (rho0 K G k m C_g)";
+        " values; expected 3 (rho0 K G), 5 (rho0 K G k m), 6 (rho0 K G k m C_g) or 7 "
+        "(rho0 K G k m C_g mu)";
   for (double x : v)
     if (!std::isfinite(x)) return "material " + name + " has a non-finite value";
   mat = Material();
@@ -52,17 +61,19 @@ inline std::string make_material(const std::string &name, const std::vector<doub
     if (mat.damage.m <= 0) return "material " + name + ": Weibull m must be > 0";
     mat.damage.cg = (v.size() == 6) ? v[5] : default_crack_speed(mat.K, mat.G, mat.rho0);
     if (mat.damage.cg <= 0) return "material " + name + ": crack speed C_g must be > 0";
+    if (v.size() == 7) mat.friction = v[6];
+    if (mat.friction < 0) return "material " + name + ": friction coefficient mu must be >= 0";
   }
   return "";
 }
 
 // Reads every material of a materials file (doc/materials_file.rst): '#'
 // starts a comment, blank lines are skipped, every other line is
-// "name rho0 K G [k m [C_g]]".  A bad number, a bad line, a name defined
+// "name rho0 K G [k m [C_g [mu]]]".  A bad number, a bad line, a name defined
 // twice or a file without materials throws InputError with the line.
 inline std::vector<Material> read_materials(std::istream &in)
 {
-  static const char *const column_names[6] = {"rho0", "K", "G", "k", "m", "C_g"};
+  static const char *const column_names[7] = {"rho0", "K", "G", "k", "m", "C_g", "mu"};
   std::vector<Material> out;
   std::vector<int> defined_on;
   std::string line;
@@ -81,7 +92,7 @@ inline std::vector<Material> read_materials(std::istream &in)
       if (p != NumberProblem::None) {
         const std::size_t k = values.size();
         throw InputError(line_number, "material " + name + ", column " + std::to_string(k + 2) +
-                                          " (" + (k < 6 ? column_names[k] : "extra value") +
+                                          " (" + (k < 7 ? column_names[k] : "extra value") +
                                           "): " + describe(p, tok));
       }
       values.push_back(v);

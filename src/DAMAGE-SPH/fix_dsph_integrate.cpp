@@ -26,6 +26,7 @@
 #include "dsph_args.h"
 #include "dsph_compat.h"
 #include "dsph_damage.h"
+#include "dsph_damaged_stress.h"
 #include "dsph_fracture_energy.h"
 #include "dsph_state.h"
 #include "error.h"
@@ -49,7 +50,7 @@ using namespace DSPHState;
 /* ---------------------------------------------------------------------- */
 
 FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), max_damage_step(0.05), cfl(0.3), rho_lo(0.5),
+    Fix(lmp, narg, arg), max_damage_step(1.0), cfl(0.3), rho_lo(0.5),
     rho_hi(2.0), dt_max_ratio(3.0), auto_dt(0), warned_dt(0), dt_stable(0.0), power_prev(0.0),
     box_setup(0.0), nlimited_run_start(0), pair(nullptr), store(nullptr)
 {
@@ -94,6 +95,14 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix dsph/integrate: max_damage_step must be in (0,1], got {}",
                    max_damage_step);
       iarg += 2;
+    } else if (kw == "crack_speed_limit") {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Fix dsph/integrate: keyword crack_speed_limit needs yes or no");
+      const std::string val = arg[iarg + 1];
+      if (val != "yes" && val != "no")
+        error->all(FLERR, "Fix dsph/integrate: crack_speed_limit must be yes or no, got '{}'", val);
+      crack_limit = (val == "yes");
+      iarg += 2;
     } else if (kw == "dt_max_ratio") {
       if (iarg + 2 > narg)
         error->all(FLERR, "Fix dsph/integrate: keyword dt_max_ratio needs a value (0 = no limit)");
@@ -105,7 +114,7 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     } else
       error->all(FLERR,
                  "Fix dsph/integrate: unknown keyword '{}' (allowed: cfl, auto_dt, "
-                 "density_band, max_damage_step, dt_max_ratio)", kw);
+                 "density_band, max_damage_step, crack_speed_limit, dt_max_ratio)", kw);
   }
 
   if (Fix *other = DSPHCompat::find_fix_by_style(modify, "dsph/integrate"))
@@ -115,12 +124,12 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
   time_integrate = 1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 7;
   global_freq = 1;
   extscalar = 0;
   // dt and time are intensive; counts and energies are sums
   extvector = -1;
-  extlist = new int[6]{0, 1, 0, 1, 1, 1};
+  extlist = new int[7]{0, 1, 0, 1, 1, 1, 1};
 }
 
 // the state fix is made here, not in the constructor: Modify has stored this
@@ -169,6 +178,10 @@ void FixDSPHIntegrate::init()
   state.bind(atom);
   if (force->ftm2v != 1.0)
     error->all(FLERR, "Fix dsph/integrate requires 'units si' (materials are in SI units)");
+  // timestep 0 would stop later as a blow-up, a negative one run backwards
+  if (!(update->dt > 0.0) || !std::isfinite(update->dt))
+    error->all(FLERR, "Fix dsph/integrate: the timestep must be > 0, got {} (timestep command)",
+               update->dt);
 }
 
 /* ----------------------------------------------------------------------
@@ -225,9 +238,9 @@ void FixDSPHIntegrate::setup_pre_force(int)
     if (!store->eval_valid || v[i][0] != vend[i][0] || v[i][1] != vend[i][1] || v[i][2] != vend[i][2])
       for (int k = 0; k < 3; ++k) ve[i][k] = v[i][k];
   // the rate of the current state starts the trapezoidal damage rule
-  const double *rate = pair->damage_rates();
+  damage_rates(dmg_rate);
   double *dD = scalar(DDAMAGE);
-  for (int i = 0; i < atom->nlocal; ++i) dD[i] = rate[i];
+  for (int i = 0; i < atom->nlocal; ++i) dD[i] = dmg_rate[i];
 }
 
 /* ----------------------------------------------------------------------
@@ -239,7 +252,46 @@ void FixDSPHIntegrate::pre_force(int)
 {
   pair->rate_pass();
   advance_state();
-  advance_damage(pair->damage_rates());
+  damage_rates(dmg_rate);
+  advance_damage(dmg_rate.data());
+}
+
+/* ----------------------------------------------------------------------
+   Grady-Kipp: d(D^1/3)/dt per owned particle from the undamaged stress of
+   the current state, bounded by the crack speed. It does not depend on D,
+   so the rate at the end of one step is the rate at the start of the next:
+   the trapezoidal rule costs one principal stress per damageable particle
+   and step.
+------------------------------------------------------------------------- */
+
+void FixDSPHIntegrate::damage_rates(std::vector<double> &rate)
+{
+  int *type = atom->type, *mask = atom->mask;
+  tagint *tag = atom->tag;
+  double *rho = scalar(RHO), *D = scalar(DAMAGE);
+  double *eps_eff = scalar(EPS_EFF), *eps_min = scalar(EPS_MIN), *vol0 = scalar(VOL0);
+  double **S = tensor(STRESS);
+  const bigint seed = pair->flaws_seed();
+  const int dim = domain->dimension;
+  rate.assign(atom->nlocal, 0.0);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit) || !pair->handles_type(type[i])) continue;
+    const DSPH::Material &mat = pair->material_of_type(type[i]);
+    if (!mat.damageable()) continue;
+    if (eps_min[i] <= 0.0)
+      eps_min[i] = seed ? DSPH::weibull_flaw_threshold(vol0[i], mat.damage.k, mat.damage.m,
+                                                        (uint64_t) seed, (uint64_t) tag[i])
+                        : DSPH::damage_threshold_strain(vol0[i], mat.damage.k, mat.damage.m);
+    if (D[i] >= 1.0) continue;
+    double sig[6];
+    DSPH::total_stress(DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i], sig);
+    eps_eff[i] = DSPH::effective_tensile_strain(DSPH::max_principal(sig), mat.K, mat.G);
+    const double alpha = DSPH::grady_kipp_alpha(mat.damage.cg, mat.damage.k, mat.damage.m);
+    const double r = DSPH::damage_cuberoot_rate(eps_eff[i], eps_min[i], alpha, mat.damage.m);
+    rate[i] = (r > 0.0 && crack_limit)
+        ? DSPH::crack_speed_limited_rate(r, mat.damage.cg, DSPH::particle_radius(vol0[i], dim))
+        : r;
+  }
 }
 
 bigint FixDSPHIntegrate::count_limited()
@@ -366,12 +418,16 @@ void FixDSPHIntegrate::advance_state()
 {
   const double dt = update->dt;
   int *mask = atom->mask;
-  double *rho = scalar(RHO), *drho = scalar(DRHO);
+  double *rho = scalar(RHO), *drho = scalar(DRHO), *D = scalar(DAMAGE);
   double **S = tensor(STRESS), **dS = tensor(DSTRESS);
+  double **Sr = tensor(RUBBLE), **dSr = tensor(DRUBBLE);
+  const bool rubble = pair->damaged_stress() == DSPH::DamagedStress::Degrade;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     rho[i] += dt * drho[i];
     for (int k = 0; k < 6; ++k) S[i][k] += dt * dS[i][k];
+    if (rubble && D[i] > 0.0)
+      for (int k = 0; k < 6; ++k) Sr[i][k] += dt * dSr[i][k];
   }
 }
 
@@ -380,26 +436,40 @@ void FixDSPHIntegrate::advance_damage(const double *rate_new)
   const double dt = update->dt;
   int *mask = atom->mask, *type = atom->type;
   double *D = scalar(DAMAGE), *dD = scalar(DDAMAGE), *rho = scalar(RHO);
-  double **S = tensor(STRESS);
+  double **S = tensor(STRESS), **Sr = tensor(RUBBLE), **dSr = tensor(DRUBBLE);
   double *rmass = atom->rmass, *mass = atom->mass;
+  const bool rubble = pair->damaged_stress() == DSPH::DamagedStress::Degrade;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double rate = 0.5 * (dD[i] + rate_new[i]);
+    dD[i] = rate_new[i];
+    if (!(rate > 0.0) && !(rubble && D[i] > 0.0)) continue;
+    const DSPH::Material &mat = pair->material_of_type(type[i]);
+    const double vol = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
+    const double P = DSPH::pressure_linear(rho[i], mat.rho0, mat.K);
+    // the damaged phase that was there over the step slides where its shear
+    // left the friction cone (its trial step was taken in advance_state)
+    if (rubble && D[i] > 0.0) {
+      double Sr_old[6];
+      for (int k = 0; k < 6; ++k) Sr_old[k] = Sr[i][k] - dt * dSr[i][k];
+      store->efric_local +=
+          vol * D[i] * DSPH::friction_return(Sr[i], Sr_old, P, mat.friction, mat.G);
+    }
     if (rate > 0.0) {
       bool limited = false;
       const double D_old = D[i];
       D[i] = DSPH::advance_damage(D[i], rate, dt, max_damage_step, &limited);
       if (limited) store->nlimited_damage++;
-      if (D[i] > D_old) {
-        // the energy the increment takes out of the acting stress
-        const DSPH::Material &mat = pair->material_of_type(type[i]);
-        const double vol = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
+      // the energy the increment takes out of the acting stress
+      if (D[i] > D_old)
         store->efrac_local += vol *
-            DSPH::fracture_release_density(DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i],
-                                           D_old, D[i], mat.K, mat.G);
-      }
+            (rubble ? DSPH::degrade_transfer(P, S[i], Sr[i], D_old, D[i], mat.friction, mat.K,
+                                             mat.G)
+                    : DSPH::fracture_release_density(P, S[i], D_old, D[i], mat.K, mat.G));
     }
-    dD[i] = rate_new[i];
+    // nothing intact is left: the stored deviator is the rubble's
+    if (rubble && D[i] >= 1.0)
+      for (int k = 0; k < 6; ++k) S[i][k] = Sr[i][k];
   }
 }
 
@@ -487,6 +557,12 @@ double FixDSPHIntegrate::stable_timestep()
 
 void FixDSPHIntegrate::end_of_step()
 {
+  // each particle's share of the viscous dissipation of its pairs, for the
+  // per-group sums of compute dsph/energy
+  double *evisc = scalar(EVISC);
+  int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (mask[i] & groupbit) evisc[i] += update->dt * pair->viscous_dissipation_rate(i);
   // work of the viscous force over the final half kick, with the velocity
   // at the middle of the interval that force acts over (second order); here
   // and not in final_integrate so that prescribed (ground) velocities count
@@ -533,6 +609,7 @@ double FixDSPHIntegrate::compute_vector(int n)
   if (n == 2) return update->atime + (update->ntimestep - update->atimestep) * update->dt;
   if (n == 3) return dissipated_energy();
   if (n == 4) return fracture_energy();
+  if (n == 6) return friction_energy();
   bigint nopen = 0;
   MPI_Allreduce(&nopen_local, &nopen, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   return (double) nopen;
@@ -543,6 +620,13 @@ double FixDSPHIntegrate::fracture_energy()
 {
   double all = 0.0;
   MPI_Allreduce(&state_fix()->efrac_local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+double FixDSPHIntegrate::friction_energy()
+{
+  double all = 0.0;
+  MPI_Allreduce(&state_fix()->efric_local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
 }
 

@@ -46,6 +46,7 @@ class FixDSPHIntegrate : public Fix {
  private:
   double cfl, rho_lo, rho_hi, dt_max_ratio;
   int auto_dt, warned_dt;
+  bool crack_limit = true;    // d(D^1/3)/dt <= C_g / R_s
   double dt_stable;
   double power_prev;
   double box_setup;             // largest box edge at the setup of the run
@@ -64,10 +65,15 @@ class FixDSPHIntegrate : public Fix {
   // energy released from the acting stress by damage increments; all ranks
   double dissipated_energy();
   double fracture_energy();
-  // rho, S += dt * rate; then D^(1/3) += dt/2 (rate at the old + rate at the
-  // new state), capped
+  double friction_energy();    // slip of the damaged phase (damage_stress degrade)
+  // rho, S (and the rubble deviator) += dt * rate; then D^(1/3) += dt/2
+  // (rate at the old + rate at the new state), the damaged phase's share
+  // and its friction
   void advance_state();
   void advance_damage(const double *rate_new);
+  // Grady-Kipp d(D^1/3)/dt of the current state, crack-speed bounded
+  void damage_rates(std::vector<double> &rate);
+  std::vector<double> dmg_rate;
   void prepare_state();
   double stable_timestep();
   void check_sanity(const char *where);

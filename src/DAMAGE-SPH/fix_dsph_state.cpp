@@ -153,23 +153,24 @@ int FixDSPHState::maxsize_restart()
 }
 
 // format check of the global record: the per-atom size, plus 2000 since the
-// record holds the simulated time and each rank's partial sums
+// record holds the simulated time and each rank's partial sums (3000: four
+// sums, friction included)
 static double restart_format(int nper_exchange)
 {
-  return 2000.0 + nper_exchange;
+  return 3000.0 + nper_exchange;
 }
 
 void FixDSPHState::write_restart(FILE *fp)
 {
-  const double part[3] = {(double) nlimited_damage, ediss_local, efrac_local};
-  double total[3];
-  MPI_Allreduce(part, total, 3, MPI_DOUBLE, MPI_SUM, world);
-  const std::vector<double> parts = DSPHRestart::gather_partials(world, part, 3);
+  const double part[4] = {(double) nlimited_damage, ediss_local, efrac_local, efric_local};
+  double total[4];
+  MPI_Allreduce(part, total, 4, MPI_DOUBLE, MPI_SUM, world);
+  const std::vector<double> parts = DSPHRestart::gather_partials(world, part, 4);
   if (comm->me == 0) {
     // read_restart of LAMMPS 29Sep2021 starts the simulated time at 0
     const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
     std::vector<double> list = {(double) eval_valid, total[0], restart_format(nper_exchange),
-                                total[1], total[2], time};
+                                total[1], total[2], time, total[3]};
     list.insert(list.end(), parts.begin(), parts.end());
     int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -183,12 +184,13 @@ void FixDSPHState::restart(char *buf)
   if (list[2] != restart_format(nper_exchange))
     error->all(FLERR, "Fix DSPH/STATE: restart file was written by an incompatible version");
   eval_valid = static_cast<int>(list[0]);
-  const double totals[3] = {list[1], list[3], list[4]};
-  double part[3];
-  DSPHRestart::restore_partials(world, list + 6, 3, totals, part);
+  const double totals[4] = {list[1], list[3], list[4], list[6]};
+  double part[4];
+  DSPHRestart::restore_partials(world, list + 7, 4, totals, part);
   nlimited_damage = static_cast<bigint>(part[0]);
   ediss_local = part[1];
   efrac_local = part[2];
+  efric_local = part[3];
   update->atime = list[5];
   update->atimestep = update->ntimestep;
 }

@@ -47,6 +47,7 @@ class FixDSPHState : public Fix {
   // this rank's partial sums; the totals are MPI sums over the ranks
   double ediss_local = 0.0;    // artificial-viscosity dissipation
   double efrac_local = 0.0;    // energy released by damage increments
+  double efric_local = 0.0;    // friction of the damaged phase (damage_stress degrade)
   bigint nlimited_damage = 0;  // particle-steps where the damage cap acted
   // set once a step has completed: the stored half-step velocities are valid
   int eval_valid = 0;

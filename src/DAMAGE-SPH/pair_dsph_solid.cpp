@@ -11,6 +11,7 @@
 #include "dsph_artificial_stress.h"
 #include "dsph_compat.h"
 #include "dsph_correction.h"
+#include "dsph_damaged_stress.h"
 #include "dsph_damage.h"
 #include "dsph_elastic.h"
 #include "dsph_fracture_energy.h"
@@ -46,7 +47,9 @@ enum { COMM_VEL_RHO, COMM_VEL, COMM_STATE, COMM_BCORR };
 // reverse communication: pass-1 rates, the viscous forces of pass 2, or the
 // kernel moment of the force positions (formulation corrected)
 enum { REVERSE_RATES, REVERSE_VISC, REVERSE_MOMENT };
-constexpr int NFORWARD = 9;     // max(v_eval(3) + rho, rho + S(6) + D, B^-T(9))
+// max(v_eval(3) + rho, rho + S(6) + D + S_r(6), B^-T(9)); S_r only with
+// damage_stress degrade
+constexpr int NFORWARD = 14;
 constexpr int NREVERSE = 19;    // drho, velocity gradient(9), kernel moment(9)
 
 // M += c a (x) g, row major 3x3; in 2D only the xy block (the rest is 0)
@@ -69,10 +72,10 @@ inline void add_outer(double *M, double c, double ax, double ay, double az, doub
 PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     Pair(lmp), dx(0.0), hfac(1.25), h(0.0), cut_global(0.0),
     kernel_type(DSPH::KernelType::CubicSpline), visc_alpha(1.0), visc_beta(1.0), art_eps(0.3),
-    art_n(4), art_mode(ART_STANDARD), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
+    art_n(4), art_mode(ART_STANDARD), damage_model(DSPH::DamagedStress::Principal), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
     nsingular(0), singular_warned(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
     art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), bcorr(nullptr), amat(nullptr),
-    dmg_rate(nullptr), xhalf(nullptr), pmass(nullptr),
+    xhalf(nullptr), pmass(nullptr),
     pvol(nullptr), art_active(nullptr), art_fref(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0),
     reverse_stage(0), rates_fresh(false), state_sent_step(-1), state_sent_build(-1)
 {
@@ -121,7 +124,7 @@ void PairDSPHSolid::settings(int narg, char **arg)
     error->all(FLERR, "Illegal pair_style dsph/solid command: expected 'pair_style dsph/solid "
                       "dx [hfac eta] [kernel cubic|wendland] [visc alpha beta|off] "
                       "[artstress eps n [standard|dissipative|shifted]|off] [vgrad plain|corrected] [formulation plain|corrected] "
-                      "[neigh half|full] [flaws seed|off]'");
+                      "[neigh half|full] [flaws seed|off] [damage_stress principal|degrade]'");
   const char *cmd = "Pair style dsph/solid";
   dx = DSPHArgs::number(error, FLERR, cmd, "dx", arg[0]);
   if (dx <= 0.0) error->all(FLERR, "Pair style dsph/solid: particle spacing dx must be > 0, got {}", dx);
@@ -218,11 +221,15 @@ void PairDSPHSolid::settings(int narg, char **arg)
         flaws = 1;
       }
       iarg += 2;
+    } else if (kw == "damage_stress") {
+      damage_model = one_of("principal", "degrade") ? DSPH::DamagedStress::Degrade
+                                                    : DSPH::DamagedStress::Principal;
+      iarg += 2;
     } else
       error->all(FLERR,
                  "Pair style dsph/solid: unknown keyword '{}' (allowed: hfac, kernel, visc, "
-                 "artstress, vgrad, formulation, neigh, flaws; after artstress eps n the form "
-                 "standard, dissipative or shifted)", kw);
+                 "artstress, vgrad, formulation, neigh, flaws, damage_stress; after artstress "
+                 "eps n the form standard, dissipative or shifted)", kw);
   }
   // the corrected formulation is built on the corrected velocity gradient
   if (form_corrected && vgrad_given == 0)
@@ -300,7 +307,7 @@ void PairDSPHSolid::read_materials(const char *file, std::vector<DSPH::Material>
     }
     for (auto &m : out) {
       packed_names += m.name + " ";
-      double v[7] = {m.rho0, m.K, m.G, m.damage.k, m.damage.m, m.damage.cg, 0.0};
+      double v[7] = {m.rho0, m.K, m.G, m.damage.k, m.damage.m, m.damage.cg, m.friction};
       packed.insert(packed.end(), v, v + 7);
     }
   }
@@ -329,6 +336,7 @@ void PairDSPHSolid::read_materials(const char *file, std::vector<DSPH::Material>
       m.damage.k = packed[7 * k + 3];
       m.damage.m = packed[7 * k + 4];
       m.damage.cg = packed[7 * k + 5];
+      m.friction = packed[7 * k + 6];
       out.push_back(m);
     }
   }
@@ -385,7 +393,6 @@ void PairDSPHSolid::destroy_work()
   memory->destroy(fvisc);
   memory->destroy(bcorr);
   memory->destroy(amat);
-  memory->destroy(dmg_rate);
 }
 
 void PairDSPHSolid::grow_work(int n)
@@ -400,12 +407,11 @@ void PairDSPHSolid::grow_work(int n)
   memory->create(art_active, nmax, "pair:art_active");
   memory->create(art_fref, nmax, "pair:art_fref");
   memory->create(vmoment, nmax, 9, "pair:vmoment");
-  memory->create(fvisc, nmax, 3, "pair:fvisc");
+  memory->create(fvisc, nmax, 4, "pair:fvisc");
   if (form_corrected) {
     memory->create(bcorr, nmax, 9, "pair:bcorr");
     memory->create(amat, nmax, 9, "pair:amat");
   }
-  memory->create(dmg_rate, nmax, "pair:dmg_rate");
   memory->create(sig_rho2, nmax, 6, "pair:sig_rho2");
   memory->create(art, nmax, 6, "pair:art");
   memory->create(vgrad, nmax, 9, "pair:vgrad");
@@ -422,7 +428,7 @@ void PairDSPHSolid::particle_stresses(int nall)
 {
   int *type = atom->type;
   double *rhoe = state.scalar(RHO), *De = state.scalar(DAMAGE);
-  double **Se = state.tensor(STRESS);
+  double **Se = state.tensor(STRESS), **Sr = state.tensor(RUBBLE);
   double *rmass = atom->rmass, *mass = atom->mass;
   const int dim = domain->dimension;
   for (int i = 0; i < nall; ++i) {
@@ -434,8 +440,7 @@ void PairDSPHSolid::particle_stresses(int nall)
     const DSPH::Material &mat = materials[im];
     const double P = DSPH::pressure_linear(rhoe[i], mat.rho0, mat.K);
     double sig[6];
-    DSPH::total_stress(P, Se[i], sig);
-    if (De[i] > 0.0) DSPH::scale_tensile_principal(sig, 1.0 - De[i], sig);
+    DSPH::acting_stress(damage_model, P, Se[i], Sr[i], De[i], sig);
     const double inv_rho2 = 1.0 / (rhoe[i] * rhoe[i]);
     for (int k = 0; k < 6; ++k) sig_rho2[i][k] = sig[k] * inv_rho2;
     // formulation corrected: sigma B^-T and the volume m/rho of the state
@@ -452,11 +457,6 @@ void PairDSPHSolid::particle_stresses(int nall)
     }
   }
 }
-
-/* ----------------------------------------------------------------------
-   per owned particle: deviatoric stress rate (Jaumann, undamaged S) and
-   Grady-Kipp damage rate from the undamaged stress
-------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
    L <- L B^-1: exact velocity gradient of any linear velocity field, also
@@ -479,9 +479,11 @@ void PairDSPHSolid::particle_rates()
 {
   int *type = atom->type;
   double **S = state.tensor(STRESS), **dS = state.tensor(DSTRESS);
-  double *drho = state.scalar(DRHO), *rho = state.scalar(RHO);
+  double **Sr = state.tensor(RUBBLE), **dSr = state.tensor(DRUBBLE);
+  double *drho = state.scalar(DRHO), *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
   const double hdt = 0.5 * update->dt;
   const bool plane = domain->dimension == 2;
+  const bool rubble = damage_model == DSPH::DamagedStress::Degrade;
   for (int i = 0; i < atom->nlocal; ++i) {
     const int im = map[type[i]];
     if (im < 0) continue;
@@ -493,51 +495,26 @@ void PairDSPHSolid::particle_rates()
       if (form_corrected) drho[i] = -rho[i] * (vgrad[i][0] + vgrad[i][4] + vgrad[i][8]);
     }
     const double(*L)[3] = reinterpret_cast<const double(*)[3]>(vgrad[i]);
-    // midpoint rule: the rotation terms of a forward-Euler step would grow |S|
-    double mid[6];
-    if (plane) {
-      DSPH::deviatoric_stress_rate_plane(L, S[i], G, dS[i]);
-      for (int k = 0; k < 6; ++k) mid[k] = S[i][k] + hdt * dS[i][k];
-      DSPH::deviatoric_stress_rate_plane(L, mid, G, dS[i]);
-    } else {
-      DSPH::deviatoric_stress_rate(L, S[i], G, dS[i]);
-      for (int k = 0; k < 6; ++k) mid[k] = S[i][k] + hdt * dS[i][k];
-      DSPH::deviatoric_stress_rate(L, mid, G, dS[i]);
-    }
+    stress_rate(L, S[i], G, hdt, plane, dS[i]);
+    // the deviator of the damaged phase follows the same law (it exists
+    // once the particle is damaged)
+    if (rubble && D[i] > 0.0) stress_rate(L, Sr[i], G, hdt, plane, dSr[i]);
   }
 }
 
-/* ----------------------------------------------------------------------
-   per owned particle: d(D^1/3)/dt of the current state, from the undamaged
-   stress (it does not depend on D, so the rate at the end of one step is
-   the rate at the start of the next: the trapezoidal rule costs one eigen
-   decomposition per damageable particle and step)
-------------------------------------------------------------------------- */
-
-void PairDSPHSolid::eval_damage_rates(double *rate)
+// midpoint rule: the rotation terms of a forward-Euler step would grow |S|
+void PairDSPHSolid::stress_rate(const double (*L)[3], const double *S, double G, double hdt,
+                                bool plane, double *dS)
 {
-  int *type = atom->type;
-  tagint *tag = atom->tag;
-  double *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
-  double *eps_eff = state.scalar(EPS_EFF), *eps_min = state.scalar(EPS_MIN);
-  double *vol0 = state.scalar(VOL0);
-  double **S = state.tensor(STRESS);
-  for (int i = 0; i < atom->nlocal; ++i) {
-    rate[i] = 0.0;
-    const int im = map[type[i]];
-    if (im < 0) continue;
-    const DSPH::Material &mat = materials[im];
-    if (!mat.damageable()) continue;
-    if (eps_min[i] <= 0.0)
-      eps_min[i] = flaws ? DSPH::weibull_flaw_threshold(vol0[i], mat.damage.k, mat.damage.m,
-                                                         (uint64_t) flaw_seed, (uint64_t) tag[i])
-                         : DSPH::damage_threshold_strain(vol0[i], mat.damage.k, mat.damage.m);
-    double sig[6];
-    DSPH::total_stress(DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i], sig);
-    eps_eff[i] = DSPH::effective_tensile_strain(DSPH::max_principal(sig), mat.K, mat.G);
-    if (D[i] >= 1.0) continue;
-    const double alpha = DSPH::grady_kipp_alpha(mat.damage.cg, mat.damage.k, mat.damage.m);
-    rate[i] = DSPH::damage_cuberoot_rate(eps_eff[i], eps_min[i], alpha, mat.damage.m);
+  double mid[6];
+  if (plane) {
+    DSPH::deviatoric_stress_rate_plane(L, S, G, dS);
+    for (int k = 0; k < 6; ++k) mid[k] = S[k] + hdt * dS[k];
+    DSPH::deviatoric_stress_rate_plane(L, mid, G, dS);
+  } else {
+    DSPH::deviatoric_stress_rate(L, S, G, dS);
+    for (int k = 0; k < 6; ++k) mid[k] = S[k] + hdt * dS[k];
+    DSPH::deviatoric_stress_rate(L, mid, G, dS);
   }
 }
 
@@ -607,13 +584,6 @@ template <class Shape, int DIM> void PairDSPHSolid::rates_dim()
   }
 }
 
-const double *PairDSPHSolid::damage_rates()
-{
-  if (atom->nmax > nmax) grow_work(atom->nmax);
-  eval_damage_rates(dmg_rate);
-  return dmg_rate;
-}
-
 /* ----------------------------------------------------------------------
    forces of the current state; the state is not changed, so run 0, rerun
    and repeated evaluations are safe
@@ -656,15 +626,16 @@ void PairDSPHSolid::compute(int eflag, int vflag)
     int *type = atom->type;
     double *rho = state.scalar(RHO), *rmass = atom->rmass, *mass = atom->mass;
     double *D = state.scalar(DAMAGE);
-    double **S = state.tensor(STRESS);
+    double **S = state.tensor(STRESS), **Sr = state.tensor(RUBBLE);
     for (int i = 0; i < atom->nlocal; ++i) {
       const int im = map[type[i]];
       if (im < 0) continue;
       const DSPH::Material &mat = materials[im];
       const double vol = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
       const double e = vol *
-          DSPH::damaged_energy_density(DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i], D[i],
-                                       mat.K, mat.G);
+          DSPH::acting_energy_density(damage_model,
+                                      DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i], Sr[i],
+                                      D[i], mat.K, mat.G);
       if (eflag_global) eng_vdwl += e;
       if (eflag_atom) eatom[i] += e;
     }
@@ -705,7 +676,7 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
   const bool book = visc || (art_eps > 0.0 && art_mode == ART_DISSIPATIVE);
   if (book) {
     const int nall = atom->nlocal + atom->nghost;
-    for (int i = 0; i < nall; ++i) fvisc[i][0] = fvisc[i][1] = fvisc[i][2] = 0.0;
+    for (int i = 0; i < nall; ++i) fvisc[i][0] = fvisc[i][1] = fvisc[i][2] = fvisc[i][3] = 0.0;
   }
   if (domain->dimension == 2)
     forces_dim<Shape, 2>(visc);
@@ -989,15 +960,19 @@ void PairDSPHSolid::eval_forces()
           txx -= pi;
           tyy -= pi;
           if (DIM == 3) tzz -= pi;
-          // kept apart so the integrator can book the work it does
+          // kept apart so the integrator can book the work it does; [3]:
+          // half the pair's dissipation rate -F_ij.(v_i - v_j) >= 0 each
           const double c = -mi * mj * pi;
+          const double half_diss = -0.5 * c * dwr * vdotr;
           fvisc[i][0] += c * gx;
           fvisc[i][1] += c * gy;
           if (DIM == 3) fvisc[i][2] += c * gz;
+          fvisc[i][3] += half_diss;
           if (jown) {
             fvisc[j][0] -= c * gx;
             fvisc[j][1] -= c * gy;
             if (DIM == 3) fvisc[j][2] -= c * gz;
+            fvisc[j][3] += half_diss;
           }
         }
       }
@@ -1104,7 +1079,8 @@ void PairDSPHSolid::eval_forces()
 int PairDSPHSolid::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
 {
   double *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
-  double **S = state.tensor(STRESS), **ve = state.tensor(V_EVAL);
+  double **S = state.tensor(STRESS), **ve = state.tensor(V_EVAL), **Sr = state.tensor(RUBBLE);
+  const bool rubble = damage_model == DSPH::DamagedStress::Degrade;
   // periodic images in a box deformed with 'remap v' move with the box
   double dv[3] = {0.0, 0.0, 0.0};
   const bool vremap = pbc_flag && domain->deform_vremap;
@@ -1135,11 +1111,11 @@ int PairDSPHSolid::pack_forward_comm(int n, int *list, double *buf, int pbc_flag
         for (int c = 0; c < 9; ++c) buf[m++] = bcorr[j][c];
     } else {
       buf[m++] = rho[j];
-      if (d3)
-        for (int c = 0; c < 6; ++c) buf[m++] = S[j][c];
-      else
-        for (int c = 0; c < 4; ++c) buf[m++] = S[j][c];    // xx yy zz xy
+      const int nc = d3 ? 6 : 4;    // 2d: xx yy zz xy
+      for (int c = 0; c < nc; ++c) buf[m++] = S[j][c];
       buf[m++] = D[j];
+      if (rubble)
+        for (int c = 0; c < nc; ++c) buf[m++] = Sr[j][c];
     }
   }
   return m;
@@ -1148,7 +1124,8 @@ int PairDSPHSolid::pack_forward_comm(int n, int *list, double *buf, int pbc_flag
 void PairDSPHSolid::unpack_forward_comm(int n, int first, double *buf)
 {
   double *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
-  double **S = state.tensor(STRESS), **ve = state.tensor(V_EVAL);
+  double **S = state.tensor(STRESS), **ve = state.tensor(V_EVAL), **Sr = state.tensor(RUBBLE);
+  const bool rubble = damage_model == DSPH::DamagedStress::Degrade;
   const bool d3 = domain->dimension == 3;
   int m = 0;
   for (int i = first; i < first + n; ++i) {
@@ -1169,13 +1146,14 @@ void PairDSPHSolid::unpack_forward_comm(int n, int first, double *buf)
         for (int c = 0; c < 9; ++c) bcorr[i][c] = buf[m++];
     } else {
       rho[i] = buf[m++];
-      if (d3)
-        for (int c = 0; c < 6; ++c) S[i][c] = buf[m++];
-      else {
-        for (int c = 0; c < 4; ++c) S[i][c] = buf[m++];
-        S[i][4] = S[i][5] = 0.0;
-      }
+      const int nc = d3 ? 6 : 4;
+      for (int c = 0; c < nc; ++c) S[i][c] = buf[m++];
+      if (!d3) S[i][4] = S[i][5] = 0.0;
       D[i] = buf[m++];
+      if (rubble) {
+        for (int c = 0; c < nc; ++c) Sr[i][c] = buf[m++];
+        if (!d3) Sr[i][4] = Sr[i][5] = 0.0;
+      }
     }
   }
 }
@@ -1201,6 +1179,7 @@ int PairDSPHSolid::pack_reverse_comm(int n, int first, double *buf)
       buf[m++] = fvisc[i][0];
       buf[m++] = fvisc[i][1];
       if (d3) buf[m++] = fvisc[i][2];
+      buf[m++] = fvisc[i][3];
     }
   }
   return m;
@@ -1225,14 +1204,15 @@ void PairDSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
       fvisc[j][0] += buf[m++];
       fvisc[j][1] += buf[m++];
       if (d3) fvisc[j][2] += buf[m++];
+      fvisc[j][3] += buf[m++];
     }
   }
 }
 
 double PairDSPHSolid::memory_usage()
 {
-  // sig_rho2, art (6 each), vgrad, vmoment (9 each), fvisc, xhalf (3 each),
-  // dmg_rate, pmass, pvol, pcL, art_fref; art_active, pmat; formulation
-  // corrected: bcorr, amat (9 each)
+  // sig_rho2, art (6 each), vgrad, vmoment (9 each), fvisc (4), xhalf (3),
+  // pmass, pvol, pcL, art_fref; art_active, pmat; formulation corrected:
+  // bcorr, amat (9 each)
   return (double) nmax * ((42 + (bcorr ? 18 : 0)) * sizeof(double) + 2 * sizeof(int));
 }

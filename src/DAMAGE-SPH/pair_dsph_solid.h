@@ -19,6 +19,7 @@ PairStyle(dsph/solid,PairDSPHSolid);
 
 #include "pair.h"
 
+#include "dsph_damaged_stress.h"
 #include "dsph_kernel.h"
 #include "dsph_material.h"
 #include "dsph_state.h"
@@ -43,10 +44,8 @@ class PairDSPHSolid : public Pair {
   double memory_usage() override;
 
   // for fix dsph/integrate: the rate pass (forward comm, pass 1, reverse
-  // comm, dS/dt into the state), and d(D^1/3)/dt of the current state per
-  // owned particle (a work array of this style, valid until the next call)
+  // comm, dS/dt into the state)
   void rate_pass();
-  const double *damage_rates();
 
   // for fix dsph/integrate and the computes
   bool handles_type(int itype) const { return map && map[itype] >= 0; }
@@ -54,6 +53,15 @@ class PairDSPHSolid : public Pair {
   double smoothing_length() const { return h; }
   double particle_spacing() const { return dx; }
   bool artificial_stress_on() const { return art_eps > 0.0; }
+  DSPH::DamagedStress damaged_stress() const { return damage_model; }
+  // explicit Weibull flaws: their seed, 0 for the deterministic threshold
+  bigint flaws_seed() const { return flaws ? flaw_seed : 0; }
+  // per particle (owned): half of the artificial-viscosity dissipation rate
+  // of each of its pairs in the last force pass
+  double viscous_dissipation_rate(int i) const
+  {
+    return (visc_alpha > 0.0 || visc_beta > 0.0) ? fvisc[i][3] : 0.0;
+  }
   enum { ART_STANDARD, ART_DISSIPATIVE, ART_SHIFTED };
   // rate at which artificial viscosity (and the dissipative artificial
   // stress) removes energy, -sum_i F_visc,i . v_i over this rank's
@@ -68,6 +76,7 @@ class PairDSPHSolid : public Pair {
   double art_eps;
   int art_n;
   int art_mode;    // ART_STANDARD, ART_DISSIPATIVE or ART_SHIFTED (see the pair-style page)
+  DSPH::DamagedStress damage_model;    // the stress a damaged particle carries
   int flaws;
   int full_list;    // full neighbour list: each pair twice, no reverse communication
   int vgrad_correct;    // velocity gradient times the inverse kernel moment (exact for linear v)
@@ -86,10 +95,10 @@ class PairDSPHSolid : public Pair {
   double **art;         // artificial stress tensor R (in-plane in 2D)
   double **vgrad;       // velocity gradient, row major 3x3
   double **vmoment;     // kernel moment sum V_j (x_j - x_i) (x) grad_i W, row major 3x3
-  double **fvisc;       // artificial-viscosity (and dissipative artificial-stress) part of the force
+  double **fvisc;       // artificial-viscosity (and dissipative artificial-stress) part of the
+                        // force, and [3] the particle's share of the viscous dissipation rate
   double **bcorr;       // formulation corrected: C = B^-T at the force positions (identity if singular)
   double **amat;        // formulation corrected: sigma C (damaged total stress), row major 3x3
-  double *dmg_rate;     // d(D^1/3)/dt of the advanced state
   // per particle once per pass instead of per pair
   double **xhalf;       // half-step position x - dt/2 v_eval (rate pass)
   double *pmass;        // mass
@@ -123,7 +132,8 @@ class PairDSPHSolid : public Pair {
   void particle_stresses(int nall);
   void particle_rates();
   bool correct_gradient(double *L, double *B) const;
-  void eval_damage_rates(double *rate);
+  static void stress_rate(const double (*L)[3], const double *S, double G, double hdt, bool plane,
+                          double *dS);
 };
 
 }    // namespace LAMMPS_NS

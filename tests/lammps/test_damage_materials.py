@@ -56,8 +56,9 @@ cases = [
     ("C_g < 0", "bad 2400.0 16.7e9 8.1e9 1.0e28 6.0 -1354.0\n", "bad",
      "material bad: crack speed C_g must be > 0"),
     ("4 values (k without m)", "bad 2400.0 16.7e9 8.1e9 1.0e28\n", "bad",
-     "material bad has 4 values; expected 3 (rho0 K G), 5 (rho0 K G k m) or 6 (rho0 K G k m C_g)"),
-    ("7 values", "bad 2400.0 16.7e9 8.1e9 1.0e28 6.0 1354.0 1.0\n", "bad", "material bad has 7 values"),
+     "material bad has 4 values; expected 3 (rho0 K G), 5 (rho0 K G k m), 6 (rho0 K G k m C_g) or 7 (rho0 K G k m C_g mu)"),
+    ("8 values", "bad 2400.0 16.7e9 8.1e9 1.0e28 6.0 1354.0 0.6 1.0\n", "bad", "material bad has 8 values"),
+    ("negative friction", "bad 2400.0 16.7e9 8.1e9 1.0e28 6.0 1354.0 -0.1\n", "bad", "friction coefficient mu must be >= 0"),
     ("2 values", "bad 2400.0 16.7e9\n", "bad", "material bad has 2 values"),
     ("a word for m", "bad 2400.0 16.7e9 8.1e9 1.0e28 six\n", "bad", "material bad, column 6 (m): 'six' is not a number"),
     # a bad line stops pair_coeff even when another material of the file is requested

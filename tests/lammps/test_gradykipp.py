@@ -105,7 +105,9 @@ check(abs(r2["gk_damage_0.6"]["bound_s"] / r["gk_damage_0.6"]["bound_s"] - 0.5) 
       "the bound dt r(t) is first order in dt")
 
 # ---- t0 << t_peak: the SPEC limit D_peak = 1/(m+4) ------------------------
-r3 = gk(erate=200, dtfrac=0.005)
+# the bare law: at 200/s the rate exceeds the crack-speed bound C_g/R_s,
+# which the closed form does not have
+r3 = gk(erate=200, dtfrac=0.005, climit="no")
 p3 = r3["gk_peak"]
 check(r3["gk_peak_t0zero"]["t0_over_tpeak"] < 0.25, "erate 200/s: t0/t_peak = {:.3f}".format(
     r3["gk_peak_t0zero"]["t0_over_tpeak"]))

@@ -231,7 +231,11 @@ TEST(ParseMaterials, NumbersNameLineAndColumn)
   expect_input_error([] { materials("a 1000 1e9 1e9 1e18 9 abc\n"); }, 2,
                      "material a, column 7 (C_g): 'abc' is not a number");
   expect_input_error([] { materials("a 1000 1e9 1e9 1e18 9 1 2x\n"); }, 2,
-                     "material a, column 8 (extra value): '2x' is not a number");
+                     "material a, column 8 (mu): '2x' is not a number");
+  expect_input_error([] { materials("a 1000 1e9 1e9 1e18 9 1 0.6 2x\n"); }, 2,
+                     "material a, column 9 (extra value): '2x' is not a number");
+  expect_input_error([] { materials("a 1000 1e9 1e9 1e18 9 1 -0.1\n"); }, 2,
+                     "material a: friction coefficient mu must be >= 0");
   // -0 is a number, and then out of range for a modulus
   expect_input_error([] { materials("a 1000 1e9 -0\n"); }, 2,
                      "material a: shear modulus G must be > 0");
