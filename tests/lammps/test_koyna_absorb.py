@@ -26,9 +26,9 @@ Checks:
   must be a sizeable share of the books (> 5 % of the work; measured
   10 %);
 - the energy balance of koyna.in, with the energy the sides absorb booked:
-  work by the ground = dE + viscous + fracture + absorbed + residual, the
-  residual computed here from the terms the line reports, within 5e-4 of
-  the work (measured 2.3e-4);
+  work by the ground = dE + viscous + fracture (+ friction) + absorbed +
+  residual, the residual computed here from the terms the line reports,
+  within 5e-4 of the work (measured 2.3e-4);
 - a wrong value of `sides`, and `sides absorb` with a rigid base, stop
   with koyna.in's message."""
 
@@ -108,18 +108,21 @@ check(np.all(np.diff(diss_fix) >= -1e-9 * abs(diss_fix[-1])),
       "the dissipated energy never decreases (the dashpots only dissipate)")
 
 # ---- the balance of koyna.in ------------------------------------------------
-b = re.search(r"^KOYNA balance: W_ground (\S+) J = dE (\S+) \+ viscous (\S+) \+ fracture (\S+) \+ "
-              r"absorbed (\S+) \+ residual (\S+) J", out, re.M)
-if not b:
-    fail("no KOYNA balance line", out)
-W, dE, visc, frac, absorbed, _ = (float(b.group(k)) for k in range(1, 7))
+# "KOYNA balance: W_ground W J = dE x + viscous x + ... + residual x J": every
+# term the line lists on the right but the residual goes into the sum
+b = re.search(r"^KOYNA balance: W_ground (\S+) J = (.*) J\s*$", out, re.M)
+terms = dict((k, float(v)) for k, v in re.findall(r"(\w+) (\S+)", b.group(2))) if b else {}
+if not b or not {"dE", "viscous", "absorbed", "residual"} <= set(terms):
+    fail("no KOYNA balance line with dE, viscous, absorbed and residual", out)
+W, absorbed = float(b.group(1)), terms["absorbed"]
+booked = [k for k in terms if k != "residual"]
 check(abs(absorbed) > 0.05 * abs(W), "the sides absorb {:.3g} J of {:.3g} J ground work (> 5 %)".format(absorbed, W))
 check(abs(absorbed - abs_fix[-1]) <= 1e-5 * abs(absorbed),
       "the balance books the fixes' absorbed energy ({:.6g} J)".format(absorbed))
-resid = W - (dE + visc + frac + absorbed)
+resid = W - sum(terms[k] for k in booked)
 check(abs(resid) < TOL_BALANCE * abs(W),
-      "balance with absorbing sides: W - (dE + viscous + fracture + absorbed) = {:.3g} J = {:.2e} of the "
-      "ground work (< {})".format(resid, resid / W, TOL_BALANCE))
+      "balance with absorbing sides: W - ({}) = {:.3g} J = {:.2e} of the ground work (< {})".format(
+          " + ".join(booked), resid, resid / W, TOL_BALANCE))
 
 for bad, msg in (({"sides": "open"}, "sides must be ground or absorb"),
                  ({"base": "rigid"}, "sides absorb needs base elastic")):

@@ -9,12 +9,14 @@ damage fraction, the fracture dissipation, the kinetic and elastic energy
 (a dump of every particle at 17 digits, matched by the particle's lattice
 site at the start, as the atom IDs depend on the decomposition) damage,
 density and position.
-Measured: relative differences of the global numbers at most 4.4e-12 (3
-ranks) and 4.7e-12 (4 ranks), largest per-particle |dD| 2.4e-14 and
-8.4e-14, |drho|/rho 8.2e-13, |dx| 2.6e-14 and 5.1e-14 m; the opened count
-and the 122 fully damaged particles identical. Checked at about 5 times
-these: global numbers to 2.5e-11 relative, |dD| < 5e-13, |drho|/rho <
-5e-12, |dx| < 2.5e-13 m, the same opened count and the same fully damaged
+Measured (at 452ae10, the crack-speed bound on): relative differences of
+the global numbers at most 3.4e-12 (3 ranks) and 3.5e-12 (4 ranks),
+largest per-particle |dD| 8.2e-13 and 4.4e-13, |drho|/rho 8.2e-13 and
+6.7e-13, |dx| 2.1e-14 m; the opened count (44) and the 98 fully damaged
+particles identical. (Before it, at 2e90903: 4.7e-12, |dD| 8.4e-14,
+|drho|/rho 8.2e-13, |dx| 5.1e-14 m.) Checked at about 5 times the larger:
+global numbers to 2.5e-11 relative, |dD| < 5e-12, |drho|/rho < 5e-12,
+|dx| < 2.5e-13 m, the same opened count and the same fully damaged
 particles. A crack that took another path on more ranks changes D by
 O(1) somewhere and fails these at once."""
 
@@ -24,7 +26,7 @@ import numpy as np
 
 from lmprun import run, check, fail, example_copy
 
-TOL_GLOBAL, TOL_D, TOL_RHO, TOL_X = 2.5e-11, 5e-13, 5e-12, 2.5e-13
+TOL_GLOBAL, TOL_D, TOL_RHO, TOL_X = 2.5e-11, 5e-12, 5e-12, 2.5e-13
 REPORT = ('print "RANKS dfrac=$(c_en[6]:%.15g) efrac=$(c_en[8]:%.15g) ke=$(c_en[1]:%.15g) '
           'el=$(c_en[2]:%.15g) opened=$(f_int[6]) step=$(step)"\n'
           'write_dump all custom ranks.dump f_x0[1] f_x0[2] x y d_dsph_damage d_dsph_rho '
