@@ -437,6 +437,7 @@ void FixDSPHIntegrate::advance_damage(const double *rate_new)
   int *mask = atom->mask, *type = atom->type;
   double *D = scalar(DAMAGE), *dD = scalar(DDAMAGE), *rho = scalar(RHO);
   double **S = tensor(STRESS), **Sr = tensor(RUBBLE), **dSr = tensor(DRUBBLE);
+  double **dS = tensor(DSTRESS), *drho = scalar(DRHO);
   double *rmass = atom->rmass, *mass = atom->mass;
   const bool rubble = pair->damaged_stress() == DSPH::DamagedStress::Degrade;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -460,12 +461,26 @@ void FixDSPHIntegrate::advance_damage(const double *rate_new)
       const double D_old = D[i];
       D[i] = DSPH::advance_damage(D[i], rate, dt, max_damage_step, &limited);
       if (limited) store->nlimited_damage++;
-      // the energy the increment takes out of the acting stress
-      if (D[i] > D_old)
+      if (D[i] > D_old) {
+        // the energy the increment takes out of the acting stress, at the
+        // state of the middle of the step: the forces before and after the
+        // step act with the old and the new damage, so the scheme's work on
+        // the step's strain is that of their mean, and the release that
+        // closes the books is the one at the mean strain (booked at the end
+        // state, it would miss dD dsigma/dD : de / 2 per increment)
+        double S_mid[6], Sr_mid[6];
+        for (int k = 0; k < 6; ++k) {
+          S_mid[k] = S[i][k] - 0.5 * dt * dS[i][k];
+          Sr_mid[k] = Sr[i][k] - (D_old > 0.0 ? 0.5 * dt * dSr[i][k] : 0.0);
+        }
+        const double P_mid = DSPH::pressure_linear(rho[i] - 0.5 * dt * drho[i], mat.rho0, mat.K);
         store->efrac_local += vol *
-            (rubble ? DSPH::degrade_transfer(P, S[i], Sr[i], D_old, D[i], mat.friction, mat.K,
-                                             mat.G)
-                    : DSPH::fracture_release_density(P, S[i], D_old, D[i], mat.K, mat.G));
+            (rubble ? DSPH::degrade_transfer(P_mid, S_mid, Sr_mid, D_old, D[i], mat.friction,
+                                             mat.K, mat.G)
+                    : DSPH::fracture_release_density(P_mid, S_mid, D_old, D[i], mat.K, mat.G));
+        // the damaged phase itself takes the new material at the end state
+        if (rubble) DSPH::degrade_transfer(P, S[i], Sr[i], D_old, D[i], mat.friction, mat.K, mat.G);
+      }
     }
     // nothing intact is left: the stored deviator is the rubble's
     if (rubble && D[i] >= 1.0)

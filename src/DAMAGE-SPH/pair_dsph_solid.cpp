@@ -71,8 +71,11 @@ inline void add_outer(double *M, double c, double ax, double ay, double az, doub
 
 PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     Pair(lmp), dx(0.0), hfac(1.25), h(0.0), cut_global(0.0),
-    kernel_type(DSPH::KernelType::CubicSpline), visc_alpha(1.0), visc_beta(1.0), art_eps(0.3),
-    art_n(4), art_mode(ART_STANDARD), damage_model(DSPH::DamagedStress::Principal), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
+    kernel_type(DSPH::KernelType::CubicSpline), visc_alpha(1.0), visc_beta(1.0),
+    // defaults chosen by measurement (doc/validation/damage.md): the shifted
+    // artificial stress adds no energy and makes no spurious damage, the
+    // degrade model keeps broken material's stress bounded
+    art_eps(0.6), art_n(4), art_mode(ART_SHIFTED), damage_model(DSPH::DamagedStress::Degrade), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
     nsingular(0), singular_warned(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
     art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), bcorr(nullptr), amat(nullptr),
     xhalf(nullptr), pmass(nullptr),

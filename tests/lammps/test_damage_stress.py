@@ -142,6 +142,8 @@ check(all(abs(v[0]) < 1e-9 * abs(c * sums(1)[0]) for v in others),
       "particles farther than 2h from the column: force 0 (uniform tension balances)")
 
 # ---- Jaumann rotation of a damaged particle ---------------------------------
+# (damage_stress principal, whose stored S stays the undamaged one; with
+# degrade a fully damaged particle stores the rubble's deviator instead)
 ROT = """units si
 dimension 2
 boundary f f p
@@ -153,7 +155,7 @@ create_box 1 box
 region blk block -7.5 7.5 -7.5 7.5 INF INF
 create_atoms 1 region blk
 mass 1 {mass}
-pair_style dsph/solid {dx} hfac {hfac}
+pair_style dsph/solid {dx} hfac {hfac} damage_stress principal
 pair_coeff * * {pot} gk_rock_elastic
 fix int all dsph/integrate
 timestep {dt}

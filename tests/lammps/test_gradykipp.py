@@ -67,7 +67,7 @@ check(0.0 < fd["steps_after_t0"] <= 2.0 + 1e-9,
       "first damaged step {:.3f} steps after t0 = eps_min/erate_eff".format(fd["steps_after_t0"]))
 
 
-def damage_checks(res, label):
+def damage_checks(res, label, nominal=True):
     for frac in ("0.2", "0.4", "0.6", "0.8", "1.0"):
         d = res["gk_damage_" + frac]
         # the trapezoidal update leaves only the step in which the threshold
@@ -86,9 +86,10 @@ def damage_checks(res, label):
           "{} stress peak t = {:.6e} s (closed form {:.6e}), sigma = {:.6e} Pa ({:.6e}): rel {:.1e}, {:.1e} "
           "<= dt/t_peak + 5e-4 = {:.1e}".format(label, p["t"], p["t_cf_eff"], p["sigma"], p["sigma_cf_eff"],
                                                 p["rel_t_eff"], p["rel_sigma_eff"], tol))
-    check(p["rel_t_nominal"] <= tol + 1.5e-3 and p["rel_sigma_nominal"] <= tol + 1.5e-3,
-          "  against the nominal-rate closed form: rel {:.1e}, {:.1e} (+1.5e-3 for the lattice sum)".format(
-              p["rel_t_nominal"], p["rel_sigma_nominal"]))
+    if nominal:
+        check(p["rel_t_nominal"] <= tol + 1.5e-3 and p["rel_sigma_nominal"] <= tol + 1.5e-3,
+              "  against the nominal-rate closed form: rel {:.1e}, {:.1e} (+1.5e-3 for the lattice sum)".format(
+                  p["rel_t_nominal"], p["rel_sigma_nominal"]))
     return p
 
 
@@ -103,6 +104,32 @@ r2 = gk(dtfrac=0.125)
 damage_checks(r2, "dt/2")
 check(abs(r2["gk_damage_0.6"]["bound_s"] / r["gk_damage_0.6"]["bound_s"] - 0.5) < 1e-3,
       "the bound dt r(t) is first order in dt")
+
+# ---- 3D: a bar periodic in y and z, V = dx^3 --------------------------------
+# the same closed form; the damage phase lasts only ~40 steps here (k V is
+# 1e22), so the step is 1/8 of the stable one (at 1/4 the threshold step's
+# error, second order, is 0.3 dt r(t); at 1/8 it is 0.15)
+sig3 = 1.0 / (math.pi * h ** 3)
+
+
+def dwdr3(r):
+    q = r / h
+    if q < 1.0:
+        return sig3 * (-3.0 * q + 2.25 * q * q) / h
+    if q < 2.0:
+        return -0.75 * sig3 * (2.0 - q) ** 2 / h
+    return 0.0
+
+
+lattice3 = sum(-i * i * dwdr3(math.sqrt(i * i + j * j + l * l)) / math.sqrt(i * i + j * j + l * l)
+               for i in range(-3, 4) for j in range(-3, 4) for l in range(-3, 4) if (i, j, l) != (0, 0, 0))
+r3d = gk(dim=3, dtfrac=0.125)
+check(r3d["gk_threshold"]["rel"] < 1e-12,
+      "3D: eps_min = (V k)^(-1/m) with V = dx^3 = {} (round-off)".format(r3d["gk_threshold"]["eps_min"]))
+check(abs(r3d["gk_rate"]["ratio"] - lattice3) < 2e-4,
+      "3D: effective strain rate / erate = {:.6f} is the simple-cubic lattice sum {:.6f} (to 2e-4)".format(
+          r3d["gk_rate"]["ratio"], lattice3))
+damage_checks(r3d, "3D", nominal=False)
 
 # ---- t0 << t_peak: the SPEC limit D_peak = 1/(m+4) ------------------------
 # the bare law: at 200/s the rate exceeds the crack-speed bound C_g/R_s,
