@@ -75,7 +75,7 @@ PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     // defaults chosen by measurement (doc/validation/damage.md): the shifted
     // artificial stress adds no energy and makes no spurious damage, the
     // degrade model keeps broken material's stress bounded
-    art_eps(0.6), art_n(4), art_mode(ART_SHIFTED), damage_model(DSPH::DamagedStress::Degrade), flaws(0), full_list(0), vgrad_correct(0), form_corrected(0), need_moment(0),
+    art_eps(0.6), art_n(4), art_mode(ART_SHIFTED), damage_model(DSPH::DamagedStress::Degrade), flaws(0), full_list(0), vgrad_correct(0), vgrad_adjoint(0), form_corrected(0), need_moment(0),
     nsingular(0), singular_warned(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
     art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), bcorr(nullptr), amat(nullptr),
     xhalf(nullptr), pmass(nullptr),
@@ -126,7 +126,7 @@ void PairDSPHSolid::settings(int narg, char **arg)
   if (narg < 1)
     error->all(FLERR, "Illegal pair_style dsph/solid command: expected 'pair_style dsph/solid "
                       "dx [hfac eta] [kernel cubic|wendland] [visc alpha beta|off] "
-                      "[artstress eps n [standard|dissipative|shifted]|off] [vgrad plain|corrected] [formulation plain|corrected] "
+                      "[artstress eps n [standard|dissipative|shifted]|off] [vgrad plain|adjoint|corrected] [formulation plain|corrected] "
                       "[neigh half|full] [flaws seed|off] [damage_stress principal|degrade]'");
   const char *cmd = "Pair style dsph/solid";
   dx = DSPHArgs::number(error, FLERR, cmd, "dx", arg[0]);
@@ -203,8 +203,14 @@ void PairDSPHSolid::settings(int narg, char **arg)
         }
       }
     } else if (kw == "vgrad") {
-      vgrad_correct = one_of("plain", "corrected");
-      vgrad_given = vgrad_correct;
+      need(1, "plain, adjoint or corrected");
+      const std::string which = arg[iarg + 1];
+      if (which != "plain" && which != "adjoint" && which != "corrected")
+        error->all(FLERR, "Pair style dsph/solid: vgrad must be plain, adjoint or corrected, got '{}'",
+                   which);
+      vgrad_correct = (which == "corrected") ? 1 : 0;
+      vgrad_adjoint = (which == "adjoint") ? 1 : 0;
+      vgrad_given = vgrad_correct + 2 * vgrad_adjoint;
       iarg += 2;
     } else if (kw == "formulation") {
       form_corrected = one_of("plain", "corrected");
@@ -239,6 +245,9 @@ void PairDSPHSolid::settings(int narg, char **arg)
     error->all(FLERR, "Pair style dsph/solid: formulation corrected uses the corrected velocity "
                       "gradient; it cannot be combined with vgrad plain (leave vgrad out, or "
                       "use vgrad corrected)");
+  if (form_corrected && vgrad_adjoint)
+    error->all(FLERR, "Pair style dsph/solid: formulation corrected has its own (corrected) velocity "
+                      "gradient; it cannot be combined with vgrad adjoint");
   // both correct the velocity gradient; only the formulation also the forces
   need_moment = vgrad_correct || form_corrected;
   h = hfac * dx;
@@ -491,6 +500,10 @@ void PairDSPHSolid::particle_rates()
     const int im = map[type[i]];
     if (im < 0) continue;
     const double G = materials[im].G;
+    if (vgrad_adjoint) {
+      const double inv_rho = 1.0 / rho[i];
+      for (int k = 0; k < 9; ++k) vgrad[i][k] *= inv_rho;
+    }
     if (need_moment) {
       correct_gradient(vgrad[i], vmoment[i]);
       // formulation corrected: the density rate of the corrected gradient,
@@ -577,13 +590,13 @@ template <class Shape, int DIM> void PairDSPHSolid::rates_dim()
 {
   const bool newton = force->newton_pair;
   if (full_list) {
-    if (need_moment) eval_rates<Shape, DIM, 0, 1, 1>(); else eval_rates<Shape, DIM, 0, 1, 0>();
+    if (need_moment) eval_rates<Shape, DIM, 0, 1, 1>(); else if (vgrad_adjoint) eval_rates<Shape, DIM, 0, 1, 2>(); else eval_rates<Shape, DIM, 0, 1, 0>();
   } else if (newton) {
-    if (need_moment) eval_rates<Shape, DIM, 1, 0, 1>(); else eval_rates<Shape, DIM, 1, 0, 0>();
+    if (need_moment) eval_rates<Shape, DIM, 1, 0, 1>(); else if (vgrad_adjoint) eval_rates<Shape, DIM, 1, 0, 2>(); else eval_rates<Shape, DIM, 1, 0, 0>();
     reverse_stage = REVERSE_RATES;
     DSPHCompat::reverse_comm(comm, this);
   } else {
-    if (need_moment) eval_rates<Shape, DIM, 0, 0, 1>(); else eval_rates<Shape, DIM, 0, 0, 0>();
+    if (need_moment) eval_rates<Shape, DIM, 0, 0, 1>(); else if (vgrad_adjoint) eval_rates<Shape, DIM, 0, 0, 2>(); else eval_rates<Shape, DIM, 0, 0, 0>();
   }
 }
 
@@ -757,7 +770,9 @@ template <class Shape, int DIM, int NEWTON, int FULL, int CORR> void PairDSPHSol
     const double vxi = ve[i][0], vyi = ve[i][1], vzi = (DIM == 3) ? ve[i][2] : 0.0;
     const double xi = xhalf[i][0], yi = xhalf[i][1], zi = (DIM == 3) ? xhalf[i][2] : 0.0;
     const double mi = pmass[i];
-    const double ci = -pvol[i];
+    // CORR 2 (vgrad adjoint): the weights m_j (m_i), divided by the
+    // particle's own density in particle_rates()
+    const double ci = (CORR == 2) ? -mi : -pvol[i];
     double drho_i = 0.0;
     double *Li = vgrad[i];
     const int *jlist = firstneigh[i];
@@ -777,15 +792,15 @@ template <class Shape, int DIM, int NEWTON, int FULL, int CORR> void PairDSPHSol
       const double dvg = dvx * gx + dvy * gy + ((DIM == 3) ? dvz * gz : 0.0);
       const double mj = pmass[j];
       // L_i -= m_j/rho_j dv (x) grad_i W ; L_j gets the same with m_i/rho_i
-      const double cj = -pvol[j];
+      const double cj = (CORR == 2) ? -mj : -pvol[j];
       drho_i += mj * dvg;
       add_outer<DIM>(Li, cj, dvx, dvy, dvz, gx, gy, gz);
       // B_i += V_j (x_j - x_i) (x) grad_i W; the same form for j
-      if (CORR) add_outer<DIM>(vmoment[i], cj, dxij, dyij, dzij, gx, gy, gz);
+      if (CORR == 1) add_outer<DIM>(vmoment[i], cj, dxij, dyij, dzij, gx, gy, gz);
       if (!FULL && (NEWTON || j < nlocal)) {
         drho[j] += mi * dvg;
         add_outer<DIM>(vgrad[j], ci, dvx, dvy, dvz, gx, gy, gz);
-        if (CORR) add_outer<DIM>(vmoment[j], ci, dxij, dyij, dzij, gx, gy, gz);
+        if (CORR == 1) add_outer<DIM>(vmoment[j], ci, dxij, dyij, dzij, gx, gy, gz);
       }
     }
     drho[i] += drho_i;

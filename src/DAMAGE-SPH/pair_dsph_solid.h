@@ -80,6 +80,8 @@ class PairDSPHSolid : public Pair {
   int flaws;
   int full_list;    // full neighbour list: each pair twice, no reverse communication
   int vgrad_correct;    // velocity gradient times the inverse kernel moment (exact for linear v)
+  int vgrad_adjoint;    // velocity gradient with the weights m_j / rho_i: the adjoint of the
+                        // momentum equation's divergence (energy-consistent at any density)
   int form_corrected;   // formulation corrected: corrected gradient in rates and forces (dual pair)
   int need_moment;      // the rate pass sums the kernel moment B (vgrad or formulation corrected)
   bigint nsingular;     // owned particles whose B was not inverted in the last force pass

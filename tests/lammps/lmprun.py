@@ -139,6 +139,21 @@ def example_copy(folder):
     return os.path.join(example_tree([folder]), "examples", folder)
 
 
+def patched_example(folder, name, anchor, insert, new_name, append=""):
+    """A copy of examples/<folder>/<name> (in example_copy(folder)) with
+    `insert` put before its one line `anchor` and `append` at its end,
+    written as new_name. Returns (cwd, path)."""
+    cwd = example_copy(folder)
+    with open(os.path.join(cwd, name)) as f:
+        text = f.read()
+    if text.count(anchor) != 1:
+        fail("{} has no single line '{}'".format(name, anchor.strip()))
+    path = os.path.join(cwd, new_name)
+    with open(path, "w") as f:
+        f.write(text.replace(anchor, insert + anchor) + append)
+    return cwd, path
+
+
 def run(inp, np=1, lmp=None, variables=None, cwd=None, expect_fail=False, timeout=600,
         extra_args=None):
     """Run LAMMPS on input file `inp` (path) or script text (str with newlines)

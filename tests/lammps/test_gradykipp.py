@@ -40,12 +40,13 @@ h = 1.25
 sig2 = 10.0 / (7.0 * math.pi * h * h)
 
 
-def dwdr(r):
+def dwdr(r, sig=sig2):
+    """dW/dr of the cubic spline with normalisation sig (2D by default)"""
     q = r / h
     if q < 1.0:
-        return sig2 * (-3.0 * q + 2.25 * q * q) / h
+        return sig * (-3.0 * q + 2.25 * q * q) / h
     if q < 2.0:
-        return -0.75 * sig2 * (2.0 - q) ** 2 / h
+        return -0.75 * sig * (2.0 - q) ** 2 / h
     return 0.0
 
 
@@ -110,18 +111,7 @@ check(abs(r2["gk_damage_0.6"]["bound_s"] / r["gk_damage_0.6"]["bound_s"] - 0.5) 
 # 1e22), so the step is 1/8 of the stable one (at 1/4 the threshold step's
 # error, second order, is 0.3 dt r(t); at 1/8 it is 0.15)
 sig3 = 1.0 / (math.pi * h ** 3)
-
-
-def dwdr3(r):
-    q = r / h
-    if q < 1.0:
-        return sig3 * (-3.0 * q + 2.25 * q * q) / h
-    if q < 2.0:
-        return -0.75 * sig3 * (2.0 - q) ** 2 / h
-    return 0.0
-
-
-lattice3 = sum(-i * i * dwdr3(math.sqrt(i * i + j * j + l * l)) / math.sqrt(i * i + j * j + l * l)
+lattice3 = sum(-i * i * dwdr(math.sqrt(i * i + j * j + l * l), sig3) / math.sqrt(i * i + j * j + l * l)
                for i in range(-3, 4) for j in range(-3, 4) for l in range(-3, 4) if (i, j, l) != (0, 0, 0))
 r3d = gk(dim=3, dtfrac=0.125)
 check(r3d["gk_threshold"]["rel"] < 1e-12,

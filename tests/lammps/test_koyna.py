@@ -1,6 +1,8 @@
 """A short Koyna run (examples/koyna/koyna.in, default reading: ground
 velocity amplitude 5 m/s at 10 Hz in x and y, k per m3) on 2 MPI ranks,
-0.13 s of shaking after 0.1 s of settling under gravity.
+0.3 s of shaking after 0.1 s of settling under gravity: through the first
+crack (0.09 s), the crest's detachment (0.15 s) and the crack faces
+striking each other (from 0.14 s).
 
 Checks against the paper (Das & Cleary) and the energy books:
 - settling leaves the scene near rest in its gravity state: KE < 1e4 J
@@ -9,9 +11,14 @@ Checks against the paper (Das & Cleary) and the energy books:
 - it appears at the neck (the downstream slope change, 19.25, 66.5), as
   in the paper: most of the first damaged particles lie within 12 m of it,
   and none near the dam-base interface (y < 8 m);
-- work by the ground = d(KE + E_el + PE) + viscous + fracture dissipation,
-  closed to 1 % of the work (measured 0.4 %);
-- the fracture dissipation is positive and never decreases."""
+- work by the ground = d(KE + E_el + PE) + viscous + fracture + friction
+  dissipation, closed to 5e-4 of the work at every output (measured 1.6e-4
+  with the scene's damage_stress degrade and vgrad adjoint; 3e-2 with vgrad
+  plain, whose stress power is not the forces' work across cracks);
+- the fracture dissipation is positive and never decreases;
+- broken material carries bounded stress: after 0.2 s no fully damaged
+  particle's von Mises stress exceeds 50 MPa (measured 0; principal: up to
+  248 MPa in the first 0.5 s)."""
 
 import os
 import tempfile
@@ -26,7 +33,7 @@ NECK = np.array([19.25, 66.5])
 
 tmp = tempfile.mkdtemp(prefix="dsph_koyna_")
 out = run(EXAMPLE, np=2, cwd=tmp,
-          variables={"pot": POT, "tend": 0.13, "tsettle": 0.1, "img_every": 0, "tag": "k"})
+          variables={"pot": POT, "tend": 0.3, "tsettle": 0.1, "img_every": 0, "tag": "k"})
 settled = [l for l in out.splitlines() if l.startswith("KOYNA settled")]
 if not settled:
     fail("no settling report", out)
@@ -60,5 +67,9 @@ check(low == 0, "no first damage near the dam-base interface (y < 8 m): {}".form
 W, efrac, resid = s[:, 9], s[:, 11], s[:, 12]
 scale = np.max(np.abs(W))
 rel = np.max(np.abs(resid)) / scale
-check(rel < 1e-2, "energy balance with damage closes to {:.2e} of the ground work (tolerance 1e-2)".format(rel))
+check(rel < 5e-4, "energy balance with damage closes to {:.2e} of the ground work at every output (tolerance "
+      "5e-4)".format(rel))
 check(efrac[-1] > 0 and np.all(np.diff(efrac) >= 0), "fracture dissipation positive ({:.3g} J) and monotone".format(efrac[-1]))
+vm_broken = s[t > 0.2, 18]
+check(np.max(vm_broken) < 50e6, "broken material's largest von Mises stress after 0.2 s: {:.3g} Pa (< 50 MPa)".format(
+    np.max(vm_broken)))

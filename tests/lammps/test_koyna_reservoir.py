@@ -24,7 +24,7 @@ from the terms it prints: measured 8.9e-5 (full) and 3.9e-4 (empty) of
 import os
 import re
 
-from lmprun import run, check, fail, example_copy
+from lmprun import run, check, fail, patched_example
 
 RHO_W, G, HW = 1000.0, 9.81, 91.75
 F_WATER = 0.5 * RHO_W * G * HW ** 2
@@ -37,14 +37,7 @@ PROBE = 'print "TEST hold fx=$(f_hold[1]:%.10g) fy=$(f_hold[2]:%.10g) msolid=$(m
 
 
 def koyna(reservoir):
-    cwd = example_copy("koyna")
-    with open(os.path.join(cwd, "koyna_reservoir.in")) as f:
-        text = f.read()
-    if text.count(HOLD) != 1:
-        fail("koyna_reservoir.in has no single '{}' line".format(HOLD.strip()))
-    path = os.path.join(cwd, "in.reservoir_test")
-    with open(path, "w") as f:
-        f.write(text.replace(HOLD, PROBE + HOLD))
+    cwd, path = patched_example("koyna", "koyna_reservoir.in", HOLD, PROBE, "in.reservoir_test")
     out = run(path, cwd=cwd, variables=dict(VARS, reservoir=reservoir))
     m = re.search(r"^TEST hold fx=(\S+) fy=(\S+) msolid=(\S+)", out, re.M)
     u0 = re.search(r"^RESERVOIR settled: reservoir \S+, crest at (\S+) m", out, re.M)

@@ -24,7 +24,7 @@ import os
 
 import numpy as np
 
-from lmprun import run, check, fail, example_copy
+from lmprun import run, check, fail, patched_example
 
 TOL_GLOBAL, TOL_D, TOL_RHO, TOL_X = 2.5e-11, 5e-12, 5e-12, 2.5e-13
 REPORT = ('print "RANKS dfrac=$(c_en[6]:%.15g) efrac=$(c_en[8]:%.15g) ke=$(c_en[1]:%.15g) '
@@ -39,14 +39,7 @@ DX = 0.01
 
 
 def notch(np_):
-    cwd = example_copy("notch")
-    with open(os.path.join(cwd, "in.notch")) as f:
-        text = f.read()
-    if text.count(RUN) != 1:
-        fail("in.notch has no single run line '{}'".format(RUN.strip()))
-    path = os.path.join(cwd, "in.notch_ranks")
-    with open(path, "w") as f:
-        f.write(text.replace(RUN, START + RUN) + REPORT)
+    cwd, path = patched_example("notch", "in.notch", RUN, START, "in.notch_ranks", append=REPORT)
     out = run(path, np=np_, cwd=cwd)
     line = [l for l in out.splitlines() if l.startswith("RANKS ")]
     if len(line) != 1:

@@ -35,6 +35,14 @@ check(c["px_over_p"] < 1e-13 and c["py_over_p"] < 1e-13,
       "  momentum conserved: |p_x|, |p_y| = {:.1e}, {:.1e} of one block's (< 1e-13)".format(
           c["px_over_p"], c["py_over_p"]))
 
+# with the adjoint velocity gradient (weights m_j/rho_i) the stress power
+# is exactly the work of the forces also where neighbouring densities differ
+# (compacted rubble): measured -2.7e-6 (plain: -8.5e-4)
+ca = example("in.collide", model="degrade", vgrad="adjoint")["rubble_collide"]
+check(abs(ca["resid_over_KE0"]) < 1e-5 and abs(ca["resid_over_KE0"]) < 0.1 * abs(c["resid_over_KE0"]),
+      "rubble collision, degrade, vgrad adjoint: energy residual {:.2e} of the initial KE (< 1e-5, and < 0.1 x "
+      "plain's)".format(ca["resid_over_KE0"]))
+
 # ---- intact blocks that crack on impact and rebound -----------------------
 f = example("in.collide", model="degrade", D0=0.0, v=100, tend=0.03)["rubble_collide"]
 check(f["damage"] > 0.1 and f["frac"] > 0.05,
