@@ -57,6 +57,14 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
   if (narg < 3) error->all(FLERR, "Illegal fix dsph/integrate command: fix ID group dsph/integrate [keyword value ...]");
 
   int iarg = 3;
+  // value of a yes/no keyword at arg[iarg]
+  auto yes_no = [&](const std::string &kw) {
+    if (iarg + 2 > narg) error->all(FLERR, "Fix dsph/integrate: keyword {} needs yes or no", kw);
+    const std::string val = arg[iarg + 1];
+    if (val != "yes" && val != "no")
+      error->all(FLERR, "Fix dsph/integrate: {} must be yes or no, got '{}'", kw, val);
+    return val == "yes";
+  };
   while (iarg < narg) {
     std::string kw = arg[iarg];
     if (kw == "cfl") {
@@ -66,14 +74,7 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix dsph/integrate: cfl must be in (0,1], got {}", cfl);
       iarg += 2;
     } else if (kw == "auto_dt") {
-      if (iarg + 2 > narg) error->all(FLERR, "Fix dsph/integrate: keyword auto_dt needs yes or no");
-      std::string val = arg[iarg + 1];
-      if (val == "yes")
-        auto_dt = 1;
-      else if (val == "no")
-        auto_dt = 0;
-      else
-        error->all(FLERR, "Fix dsph/integrate: auto_dt must be yes or no, got '{}'", val);
+      auto_dt = yes_no(kw) ? 1 : 0;
       iarg += 2;
     } else if (kw == "density_band") {
       if (iarg + 3 > narg)
@@ -96,12 +97,7 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
                    max_damage_step);
       iarg += 2;
     } else if (kw == "crack_speed_limit") {
-      if (iarg + 2 > narg)
-        error->all(FLERR, "Fix dsph/integrate: keyword crack_speed_limit needs yes or no");
-      const std::string val = arg[iarg + 1];
-      if (val != "yes" && val != "no")
-        error->all(FLERR, "Fix dsph/integrate: crack_speed_limit must be yes or no, got '{}'", val);
-      crack_limit = (val == "yes");
+      crack_limit = yes_no(kw);
       iarg += 2;
     } else if (kw == "dt_max_ratio") {
       if (iarg + 2 > narg)
