@@ -25,7 +25,8 @@
 #include "compute_dsph_energy.h"
 
 #include "dsph_state.h"
-#include "pair_dsph_solid.h"
+#include "dsph_model.h"
+#include "fix_dsph_state.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -83,13 +84,17 @@ ComputeDSPHEnergy::~ComputeDSPHEnergy()
 
 void ComputeDSPHEnergy::lookup()
 {
-  pair = dynamic_cast<PairDSPHSolid *>(force->pair_match("dsph/solid", 0));
+  pair = force->pair_match("dsph/solid", 0);
   if (!pair) error->all(FLERR, "Compute dsph/energy requires pair_style dsph/solid");
   integrator =
       DSPHCompat::find_fix_by_style(modify, "dsph/integrate");
   if (!integrator) error->all(FLERR, "Compute dsph/energy requires fix dsph/integrate");
   if (!state.bind(atom))
     error->all(FLERR, "Compute dsph/energy: the per-particle state of dsph/solid is missing");
+  model = FixDSPHState::model_of(modify);
+  if (!model)
+    error->all(FLERR, "Compute dsph/energy: pair_style dsph/solid publishes its materials at the "
+                      "start of a run; run 0 first");
 }
 
 void ComputeDSPHEnergy::init()
@@ -139,7 +144,7 @@ void ComputeDSPHEnergy::compute_vector()
   const double *vol0 = state.scalar(DSPHState::VOL0);
   const double *evisc = state.scalar(DSPHState::EVISC);
   double **S = state.tensor(DSPHState::STRESS), **Sr = state.tensor(DSPHState::RUBBLE);
-  const DSPH::DamagedStress model = pair->damaged_stress();
+  const DSPH::DamagedStress dmodel = model->damaged_stress;
 
   // local sums: KE, Eel, PE, sum V0 D, sum V0, viscous dissipation
   double local[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -158,10 +163,10 @@ void ComputeDSPHEnergy::compute_vector()
 
     // particles of a NULL-mapped type, or not yet given a state, have no
     // elastic energy or damage
-    if (!pair->handles_type(type[i]) || rho[i] <= 0.0) continue;
-    const DSPH::Material &mat = pair->material_of_type(type[i]);
-    const double P = DSPH::pressure_linear(rho[i], mat.rho0, mat.K);
-    local[1] += (m / rho[i]) * DSPH::acting_energy_density(model, P, S[i], Sr[i], D[i], mat.K, mat.G);
+    if (!model->handles_type(type[i]) || rho[i] <= 0.0) continue;
+    const DSPH::Material &mat = model->material_of_type(type[i]);
+    local[1] += (m / rho[i]) *
+        DSPH::acting_energy_density(dmodel, mat.pressure(rho[i]), S[i], Sr[i], D[i], mat.K, mat.G);
     local[3] += vol0[i] * D[i];
     local[4] += vol0[i];
     local[5] += evisc[i];

@@ -18,6 +18,10 @@ ComputeStyle(dsph/energy,ComputeDSPHEnergy);
 
 #include "dsph_state.h"
 
+namespace DSPH {
+struct SolidModel;
+}
+
 namespace LAMMPS_NS {
 
 class ComputeDSPHEnergy : public Compute {
@@ -35,7 +39,8 @@ class ComputeDSPHEnergy : public Compute {
 
  private:
   double origin[3];    // reference point of the gravitational potential energy
-  class PairDSPHSolid *pair;
+  class Pair *pair;
+  const DSPH::SolidModel *model = nullptr;    // the state's (dsph_model.h)
   class Fix *integrator;    // found by style: its sums by compute_vector()
   DSPHState::View state;
 

@@ -4,7 +4,8 @@
 #include "compute_dsph_stress_atom.h"
 
 #include "dsph_state.h"
-#include "pair_dsph_solid.h"
+#include "dsph_model.h"
+#include "fix_dsph_state.h"
 
 #include "atom.h"
 #include "dsph_compat.h"
@@ -50,12 +51,16 @@ ComputeDSPHStressAtom::~ComputeDSPHStressAtom()
 
 void ComputeDSPHStressAtom::init()
 {
-  pair = dynamic_cast<PairDSPHSolid *>(force->pair_match("dsph/solid", 0));
+  pair = force->pair_match("dsph/solid", 0);
   if (!pair) error->all(FLERR, "Compute dsph/stress/atom requires pair_style dsph/solid");
   integrator = DSPHCompat::find_fix_by_style(modify, "dsph/integrate");
   if (!integrator) error->all(FLERR, "Compute dsph/stress/atom requires fix dsph/integrate");
   if (!state.bind(atom))
     error->all(FLERR, "Compute dsph/stress/atom: the per-particle state of dsph/solid is missing");
+  model = FixDSPHState::model_of(modify);
+  if (!model)
+    error->all(FLERR, "Compute dsph/stress/atom: pair_style dsph/solid publishes its materials "
+                      "at the start of a run; run 0 first");
 }
 
 void ComputeDSPHStressAtom::compute_peratom()
@@ -72,16 +77,16 @@ void ComputeDSPHStressAtom::compute_peratom()
   }
   double *rho = state.scalar(DSPHState::RHO), *D = state.scalar(DSPHState::DAMAGE);
   double **S = state.tensor(DSPHState::STRESS), **Sr = state.tensor(DSPHState::RUBBLE);
-  const DSPH::DamagedStress model = pair->damaged_stress();
+  const DSPH::DamagedStress dmodel = model->damaged_stress;
   int *mask = atom->mask, *type = atom->type;
   for (int i = 0; i < atom->nlocal; ++i) {
     for (int k = 0; k < NCOLS; ++k) values[i][k] = 0.0;
-    if (!(mask[i] & groupbit) || !pair->handles_type(type[i]) || rho[i] <= 0.0) continue;
-    const DSPH::Material &mat = pair->material_of_type(type[i]);
+    if (!(mask[i] & groupbit) || !model->handles_type(type[i]) || rho[i] <= 0.0) continue;
+    const DSPH::Material &mat = model->material_of_type(type[i]);
     double sig[6];
-    const double P = DSPH::pressure_linear(rho[i], mat.rho0, mat.K);
+    const double P = mat.pressure(rho[i]);
     if (damaged)
-      DSPH::acting_stress(model, P, S[i], Sr[i], D[i], sig);
+      DSPH::acting_stress(dmodel, P, S[i], Sr[i], D[i], sig);
     else
       DSPH::total_stress(P, S[i], sig);
     values[i][PRESSURE] = -(sig[0] + sig[1] + sig[2]) / 3.0;

@@ -15,6 +15,10 @@ ComputeStyle(dsph/stress/atom,ComputeDSPHStressAtom);
 
 #include "dsph_state.h"
 
+namespace DSPH {
+struct SolidModel;
+}
+
 namespace LAMMPS_NS {
 
 class ComputeDSPHStressAtom : public Compute {
@@ -31,7 +35,8 @@ class ComputeDSPHStressAtom : public Compute {
   int nmax;
   int damaged;
   double **values;
-  class PairDSPHSolid *pair;
+  class Pair *pair;
+  const DSPH::SolidModel *model = nullptr;    // the state's (dsph_model.h)
   class Fix *integrator;    // found by style: its sums by compute_vector()
   DSPHState::View state;
 };

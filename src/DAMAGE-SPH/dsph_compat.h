@@ -43,6 +43,25 @@ namespace DSPHCompat {
 #endif
   }
 
+  // the same for a compute (a perpetual list: built with the pair's, of
+  // which LAMMPS makes it a copy when both ask for the same kind)
+  inline void request_neighbor_list(Compute *compute, Neighbor *neighbor, int instance_me,
+                                    bool full)
+  {
+#if DSPH_LAMMPS_VERSION < 20220324
+    int irequest = neighbor->request(compute, instance_me);
+    neighbor->requests[irequest]->pair = 0;
+    neighbor->requests[irequest]->compute = 1;
+    if (full) {
+      neighbor->requests[irequest]->half = 0;
+      neighbor->requests[irequest]->full = 1;
+    }
+#else
+    (void) instance_me;
+    neighbor->add_request(compute, full ? NeighConst::REQ_FULL : NeighConst::REQ_DEFAULT);
+#endif
+  }
+
   // forward/reverse communication of a style's per-atom data
   inline void forward_comm(Comm *comm, Pair *pair)
   {
@@ -66,6 +85,23 @@ namespace DSPHCompat {
     comm->forward_comm_fix(fix);
 #else
     comm->forward_comm(fix);
+#endif
+  }
+
+  inline void forward_comm(Comm *comm, Compute *compute)
+  {
+#if DSPH_LAMMPS_VERSION < 20220324
+    comm->forward_comm_compute(compute);
+#else
+    comm->forward_comm(compute);
+#endif
+  }
+  inline void reverse_comm(Comm *comm, Compute *compute)
+  {
+#if DSPH_LAMMPS_VERSION < 20220324
+    comm->reverse_comm_compute(compute);
+#else
+    comm->reverse_comm(compute);
 #endif
   }
 

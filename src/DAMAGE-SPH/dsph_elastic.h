@@ -67,6 +67,24 @@ inline void deviatoric_stress_rate_plane(const double L[3][3], const double S[6]
   dS[Sym::YZ] = 0.0;
 }
 
+// The rate over a step of length 2 hdt by the midpoint rule: the rate at
+// S + hdt dS(S). A forward-Euler step's rotation terms would grow |S|; plane
+// (plane strain) takes the in-plane form, which gives the same numbers.
+inline void deviatoric_stress_rate_midpoint(const double L[3][3], const double S[6], double G,
+                                            double hdt, bool plane, double dS[6])
+{
+  double mid[6];
+  if (plane) {
+    deviatoric_stress_rate_plane(L, S, G, dS);
+    for (int k = 0; k < 6; ++k) mid[k] = S[k] + hdt * dS[k];
+    deviatoric_stress_rate_plane(L, mid, G, dS);
+  } else {
+    deviatoric_stress_rate(L, S, G, dS);
+    for (int k = 0; k < 6; ++k) mid[k] = S[k] + hdt * dS[k];
+    deviatoric_stress_rate(L, mid, G, dS);
+  }
+}
+
 inline void total_stress(double P, const double S[6], double sigma[6])
 {
   for (int k = 0; k < 6; ++k) sigma[k] = S[k];

@@ -6,6 +6,7 @@
 #define DSPH_MATERIAL_H
 
 #include "dsph_damage.h"
+#include "dsph_elastic.h"
 #include "dsph_parse.h"
 
 #include <cmath>
@@ -28,6 +29,7 @@ struct Material {
   // degrade): its shear is at most mu times its pressure
   double friction = kDefaultFriction;
 
+  double pressure(double rho) const { return pressure_linear(rho, rho0, K); }
   double longitudinal_speed() const { return std::sqrt((K + 4.0 * G / 3.0) / rho0); }
   double bulk_speed() const { return std::sqrt(K / rho0); }
   bool damageable() const { return damage.active(); }

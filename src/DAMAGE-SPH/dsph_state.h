@@ -8,6 +8,7 @@
 #define LMP_DSPH_STATE_H
 
 #include "atom.h"
+#include "domain.h"
 
 namespace LAMMPS_NS {
 namespace DSPHState {
@@ -69,6 +70,39 @@ namespace DSPHState {
     bool bound_ = false;
     int iscalar_[NSCALAR] = {};
     int itensor_[NTENSOR] = {};
+  };
+
+  // v_eval as sent to a ghost: periodic images in a box deformed with
+  // 'remap v' move with the box
+  class GhostVelocity {
+   public:
+    GhostVelocity(const Domain *domain, const int *mask, int pbc_flag, const int *pbc) :
+        mask_(mask), groupbit_(domain->deform_groupbit), d3_(domain->dimension == 3),
+        vremap_(pbc_flag && domain->deform_vremap)
+    {
+      if (vremap_) {
+        const double *hr = domain->h_rate;
+        dv_[0] = pbc[0] * hr[0] + pbc[5] * hr[5] + pbc[4] * hr[4];
+        dv_[1] = pbc[1] * hr[1] + pbc[3] * hr[3];
+        dv_[2] = pbc[2] * hr[2];
+      }
+    }
+    // writes 2 (2D) or 3 values, returns their number
+    int pack(const double *ve, int j, double *buf) const
+    {
+      const bool shift = vremap_ && (mask_[j] & groupbit_);
+      buf[0] = ve[0] + (shift ? dv_[0] : 0.0);
+      buf[1] = ve[1] + (shift ? dv_[1] : 0.0);
+      if (!d3_) return 2;
+      buf[2] = ve[2] + (shift ? dv_[2] : 0.0);
+      return 3;
+    }
+
+   private:
+    const int *mask_;
+    int groupbit_;
+    bool d3_, vremap_;
+    double dv_[3] = {0.0, 0.0, 0.0};
   };
 
 }    // namespace DSPHState

@@ -3,6 +3,7 @@
 #include "dsph_styles.h"
 
 #include "compute_dsph_energy.h"
+#include "compute_dsph_rates.h"
 #include "compute_dsph_stress_atom.h"
 #include "fix_dsph_absorb.h"
 #include "fix_dsph_ground.h"
@@ -57,6 +58,8 @@ namespace DSPHStyles {
        &make_compute<ComputeDSPHEnergy>},
       {"dsph/stress/atom", "per-particle pressure, von Mises, principal and component stress",
        &make_compute<ComputeDSPHStressAtom>},
+      {"DSPH/RATES", "internal: rate pass of dsph/solid (made by dsph/integrate)",
+       &make_compute<ComputeDSPHRates>},
   };
 
   void register_styles(LAMMPS *lmp)

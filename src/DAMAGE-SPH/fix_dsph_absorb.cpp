@@ -30,7 +30,8 @@
 
 #include "dsph_absorb.h"
 #include "dsph_state.h"
-#include "pair_dsph_solid.h"
+#include "dsph_model.h"
+#include "fix_dsph_state.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -61,7 +62,7 @@ const char *const USAGE = "fix ID group dsph/absorb normal nx ny nz [ref fix-ID]
 /* ---------------------------------------------------------------------- */
 
 FixDSPHAbsorb::FixDSPHAbsorb(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), area(0.0), area_used(0.0), ref_fix(nullptr), pair(nullptr),
+    Fix(lmp, narg, arg), area(0.0), area_used(0.0), ref_fix(nullptr),
     fbound(nullptr), dt_force(0.0), have_force(0), logged(0)
 {
   normal[0] = normal[1] = normal[2] = 0.0;
@@ -149,13 +150,15 @@ int FixDSPHAbsorb::setmask()
 
 void FixDSPHAbsorb::init()
 {
-  pair = dynamic_cast<PairDSPHSolid *>(force->pair_match("dsph/solid", 0));
-  if (!pair)
+  if (!force->pair_match("dsph/solid", 0))
     error->all(FLERR, "{} {} requires pair_style dsph/solid (alone or in hybrid)", CMD, id);
   if (!DSPHCompat::find_fix_by_style(modify, "dsph/integrate"))
     error->all(FLERR, "{} {} requires fix dsph/integrate", CMD, id);
   if (!state.bind(atom))
     error->all(FLERR, "{} {}: the per-particle state of dsph/solid is missing", CMD, id);
+  // published by pair_style dsph/solid's init, which comes first
+  model = FixDSPHState::model_of(modify);
+  if (!model) error->all(FLERR, "{} {}: the materials of pair_style dsph/solid are missing", CMD, id);
 
   ref_fix = nullptr;
   if (!ref_id.empty()) {
@@ -176,8 +179,8 @@ void FixDSPHAbsorb::init()
   cs_type.assign(ntypes + 1, 0.0);
   rho0_type.assign(ntypes + 1, 0.0);
   for (int t = 1; t <= ntypes; ++t) {
-    if (!pair->handles_type(t)) continue;
-    const DSPH::Material &mat = pair->material_of_type(t);
+    if (!model->handles_type(t)) continue;
+    const DSPH::Material &mat = model->material_of_type(t);
     rho0_type[t] = mat.rho0;
     cp_type[t] = mat.longitudinal_speed();
     cs_type[t] = std::sqrt(mat.G / mat.rho0);
@@ -192,7 +195,7 @@ void FixDSPHAbsorb::init()
   int badtype = 0, badground = -1;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    if (!pair->handles_type(type[i])) {
+    if (!model->handles_type(type[i])) {
       ++local[0];
       badtype = type[i];
     }
@@ -219,7 +222,7 @@ void FixDSPHAbsorb::init()
                CMD, id, all[1], group->names[igroup], grounds[g]->id, grounds[g]->id);
   }
 
-  const double dx = pair->particle_spacing();
+  const double dx = model->dx;
   area_used = (area > 0.0) ? area : (domain->dimension == 2 ? dx * 1.0 : dx * dx);
 
   const bigint n = group->count(igroup);
@@ -234,7 +237,7 @@ void FixDSPHAbsorb::init()
         area > 0.0 ? "keyword area" : (domain->dimension == 2 ? "dx x 1 m" : "dx^2"),
         ref_fix ? std::string("of fix dsph/ground ") + ref_id : std::string("0"));
     for (int t = 1; t <= ntypes; ++t)
-      if (pair->handles_type(t))
+      if (model->handles_type(t))
         msg += fmt::format("  type {}: c_p = {:.6g} m/s, c_s = {:.6g} m/s, rho0 c_p = {:.6g}, "
                            "rho0 c_s = {:.6g} kg/(m^2 s)\n",
                            t, cp_type[t], cs_type[t], rho0_type[t] * cp_type[t],

@@ -25,6 +25,10 @@ FixStyle(dsph/absorb,FixDSPHAbsorb);
 #include <string>
 #include <vector>
 
+namespace DSPH {
+struct SolidModel;
+}
+
 namespace LAMMPS_NS {
 
 class FixDSPHAbsorb : public Fix {
@@ -53,7 +57,7 @@ class FixDSPHAbsorb : public Fix {
   double area_used;       // the one in use (set in init)
   std::string ref_id;     // fix dsph/ground giving v_ref, or empty
   class Fix *ref_fix;
-  class PairDSPHSolid *pair;
+  const DSPH::SolidModel *model = nullptr;    // the state's (dsph_model.h), from init()
   DSPHState::View state;
   std::vector<double> cp_type, cs_type, rho0_type;    // per atom type, set in init
 

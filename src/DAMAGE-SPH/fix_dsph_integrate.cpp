@@ -3,8 +3,8 @@
 // Scheme (second order; a leapfrog in which density and stress are
 // "position-like" and advanced with the half-step velocity):
 //   initial : v_half = v + dt/2 a ; x += dt v_half ; v_eval = v_half
-//   pre_force: dsph/solid's rate pass at (x - dt/2 v_eval, v_eval):
-//             drho/dt, velocity gradient -> dS/dt
+//   pre_force: rate pass (compute DSPH/RATES) at (x - dt/2 v_eval, v_eval):
+//             drho/dt and velocity gradient; here -> dS/dt
 //             advance_state(): rho, S += dt * rate
 //             advance_damage(): D^(1/3) += dt/2 (r(old state) + r(new state))
 //   pair    : forces from the new stress (viscosity with v_eval)
@@ -14,11 +14,15 @@
 // run or after read_restart equals the one of an uninterrupted run.
 // The state itself (per-particle arrays, running sums) is held by fix
 // DSPH/STATE, which outlives this fix: unfix + fix continues it.
+// v_eval has one writer per particle: this fix, except for the groups of
+// fix dsph/ground, which prescribes x, v and v_eval of its particles (this
+// fix leaves them alone, whatever the order of the two fixes).
 
 #include "fix_dsph_integrate.h"
 
+#include "compute_dsph_rates.h"
 #include "fix_dsph_state.h"
-
+// only for the viscous part of its forces, whose work is booked here
 #include "pair_dsph_solid.h"
 
 #include "atom.h"
@@ -27,6 +31,7 @@
 #include "dsph_compat.h"
 #include "dsph_damage.h"
 #include "dsph_damaged_stress.h"
+#include "dsph_elastic.h"
 #include "dsph_fracture_energy.h"
 #include "dsph_state.h"
 #include "error.h"
@@ -39,6 +44,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -47,12 +53,16 @@ using namespace FixConst;
 
 using namespace DSPHState;
 
+// ID of the rate pass this fix creates and drives
+static const char *const kRatesId = "DSPH_RATES";
+
 /* ---------------------------------------------------------------------- */
 
 FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), max_damage_step(1.0), cfl(0.3), rho_lo(0.5),
     rho_hi(2.0), dt_max_ratio(3.0), auto_dt(0), warned_dt(0), dt_stable(0.0), power_prev(0.0),
-    box_setup(0.0), nlimited_run_start(0), pair(nullptr), store(nullptr)
+    box_setup(0.0), nlimited_run_start(0), pair(nullptr), store(nullptr), rates(nullptr),
+    model(nullptr)
 {
   if (narg < 3) error->all(FLERR, "Illegal fix dsph/integrate command: fix ID group dsph/integrate [keyword value ...]");
 
@@ -128,13 +138,16 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
   extlist = new int[7]{0, 1, 0, 1, 1, 1, 1};
 }
 
-// the state fix is made here, not in the constructor: Modify has stored this
-// fix by now, so adding another one cannot take its slot
+// the state fix and the rate pass are made here, not in the constructor:
+// Modify has stored this fix by now, so adding another one cannot take its
+// slot
 void FixDSPHIntegrate::post_constructor()
 {
   if (!DSPHCompat::find_fix_by_id(modify, fix_id))
     modify->add_fix(std::string(fix_id) + " all DSPH/STATE");
   state_fix();
+  if (!DSPHCompat::find_compute_by_id(modify, kRatesId))
+    modify->add_compute(std::string(kRatesId) + " all DSPH/RATES");
 }
 
 // the state fix by ID, checked: the user may have deleted or replaced it
@@ -156,6 +169,8 @@ FixDSPHState *FixDSPHIntegrate::state_fix()
 FixDSPHIntegrate::~FixDSPHIntegrate()
 {
   delete[] extlist;
+  // the rate pass goes with its driver (the state stays)
+  if (modify && DSPHCompat::find_compute_by_id(modify, kRatesId)) modify->delete_compute(kRatesId);
 }
 
 int FixDSPHIntegrate::setmask()
@@ -172,6 +187,15 @@ void FixDSPHIntegrate::init()
     error->all(FLERR, "Fix dsph/integrate requires pair_style dsph/solid (alone or in hybrid)");
   store = state_fix();
   state.bind(atom);
+  model = &store->model;
+  rates = dynamic_cast<ComputeDSPHRates *>(DSPHCompat::find_compute_by_id(modify, kRatesId));
+  if (!rates)
+    error->all(FLERR, "Fix dsph/integrate: compute {} (its rate pass) was deleted; define fix "
+               "dsph/integrate again", kRatesId);
+  // the groups whose motion fix dsph/ground prescribes
+  prescribed_bits = 0;
+  for (Fix *fix : DSPHCompat::fix_list(modify))
+    if (strcmp(fix->style, "dsph/ground") == 0) prescribed_bits |= fix->groupbit;
   if (force->ftm2v != 1.0)
     error->all(FLERR, "Fix dsph/integrate requires 'units si' (materials are in SI units)");
   // timestep 0 would stop later as a blow-up, a negative one run backwards
@@ -193,26 +217,26 @@ void FixDSPHIntegrate::prepare_state()
     const int itype = type[i];
     if (!(mask[i] & groupbit)) {
       // the pair style would use a state nobody initialises or advances
-      if (pair->handles_type(itype))
+      if (model->handles_type(itype))
         error->one(FLERR,
                    "Fix dsph/integrate: atom {} (type {}, a dsph/solid material) is not in the "
                    "fix group {}; every dsph/solid particle must be integrated by it",
                    atom->tag[i], itype, group->names[igroup]);
       continue;
     }
-    if (!pair->handles_type(itype))
+    if (!model->handles_type(itype))
       error->one(FLERR,
                  "Fix dsph/integrate: atom {} has type {}, which pair_coeff mapped to NULL; "
                  "dsph/integrate needs a dsph/solid material for every atom of its group",
                  atom->tag[i], itype);
     // a 2d box thicker than one lattice spacing makes create_atoms fill
     // several z layers, which the 2d kernel would count as neighbours
-    if (domain->dimension == 2 && std::fabs(atom->x[i][2]) > 0.01 * pair->particle_spacing())
+    if (domain->dimension == 2 && std::fabs(atom->x[i][2]) > 0.01 * model->dx)
       error->one(FLERR,
                  "Fix dsph/integrate: 2d run but atom {} has z = {:.6g}; dsph/solid needs all "
                  "particles in the plane z = 0 (make the box one lattice spacing thick in z, "
                  "e.g. region ... -0.5 0.5)", atom->tag[i], atom->x[i][2]);
-    const double rho0 = pair->material_of_type(itype).rho0;
+    const double rho0 = model->material_of_type(itype).rho0;
     const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[itype];
     // fresh particles (created after the fix, or never set) get the
     // reference state of their material
@@ -230,8 +254,11 @@ void FixDSPHIntegrate::setup_pre_force(int)
   // a continuation keeps the half-step velocity of the last step, except
   // where the velocity was changed between runs (velocity, set, ...)
   double **ve = tensor(V_EVAL), **vend = tensor(V_END), **v = atom->v;
+  int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; ++i)
-    if (!store->eval_valid || v[i][0] != vend[i][0] || v[i][1] != vend[i][1] || v[i][2] != vend[i][2])
+    if (!(mask[i] & prescribed_bits) &&
+        (!store->eval_valid || v[i][0] != vend[i][0] || v[i][1] != vend[i][1] ||
+         v[i][2] != vend[i][2]))
       for (int k = 0; k < 3; ++k) ve[i][k] = v[i][k];
   // the rate of the current state starts the trapezoidal damage rule
   damage_rates(dmg_rate);
@@ -246,10 +273,39 @@ void FixDSPHIntegrate::setup_pre_force(int)
 
 void FixDSPHIntegrate::pre_force(int)
 {
-  pair->rate_pass();
+  rates->rate_pass();
+  stress_rates();
   advance_state();
   damage_rates(dmg_rate);
   advance_damage(dmg_rate.data());
+}
+
+/* ----------------------------------------------------------------------
+   deviatoric stress rate (Jaumann, Hooke) of each particle from the
+   velocity gradient of the rate pass, by the midpoint rule: the rotation
+   terms of a forward-Euler step would grow |S|. The deviator of the damaged
+   phase follows the same law (it exists once the particle is damaged).
+------------------------------------------------------------------------- */
+
+void FixDSPHIntegrate::stress_rates()
+{
+  int *type = atom->type;
+  double **S = tensor(STRESS), **dS = tensor(DSTRESS);
+  double **Sr = tensor(RUBBLE), **dSr = tensor(DRUBBLE);
+  double *D = scalar(DAMAGE);
+  double *const *L = rates->velocity_gradient();
+  const double hdt = 0.5 * update->dt;
+  const bool plane = domain->dimension == 2;
+  const bool rubble = model->damaged_stress == DSPH::DamagedStress::Degrade;
+  const int *material_of = model->material_of.data();    // per type, -1 for none
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int im = material_of[type[i]];
+    if (im < 0) continue;
+    const double G = model->materials[im].G;
+    const double(*Li)[3] = reinterpret_cast<const double(*)[3]>(L[i]);
+    DSPH::deviatoric_stress_rate_midpoint(Li, S[i], G, hdt, plane, dS[i]);
+    if (rubble && D[i] > 0.0) DSPH::deviatoric_stress_rate_midpoint(Li, Sr[i], G, hdt, plane, dSr[i]);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -267,20 +323,20 @@ void FixDSPHIntegrate::damage_rates(std::vector<double> &rate)
   double *rho = scalar(RHO), *D = scalar(DAMAGE);
   double *eps_eff = scalar(EPS_EFF), *eps_min = scalar(EPS_MIN), *vol0 = scalar(VOL0);
   double **S = tensor(STRESS);
-  const bigint seed = pair->flaws_seed();
+  const std::uint64_t seed = model->flaws_seed;
   const int dim = domain->dimension;
   rate.assign(atom->nlocal, 0.0);
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(mask[i] & groupbit) || !pair->handles_type(type[i])) continue;
-    const DSPH::Material &mat = pair->material_of_type(type[i]);
+    if (!(mask[i] & groupbit) || !model->handles_type(type[i])) continue;
+    const DSPH::Material &mat = model->material_of_type(type[i]);
     if (!mat.damageable()) continue;
     if (eps_min[i] <= 0.0)
       eps_min[i] = seed ? DSPH::weibull_flaw_threshold(vol0[i], mat.damage.k, mat.damage.m,
-                                                        (uint64_t) seed, (uint64_t) tag[i])
+                                                        seed, (std::uint64_t) tag[i])
                         : DSPH::damage_threshold_strain(vol0[i], mat.damage.k, mat.damage.m);
     if (D[i] >= 1.0) continue;
     double sig[6];
-    DSPH::total_stress(DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i], sig);
+    DSPH::total_stress(mat.pressure(rho[i]), S[i], sig);
     eps_eff[i] = DSPH::effective_tensile_strain(DSPH::max_principal(sig), mat.K, mat.G);
     const double alpha = DSPH::grady_kipp_alpha(mat.damage.cg, mat.damage.k, mat.damage.m);
     const double r = DSPH::damage_cuberoot_rate(eps_eff[i], eps_min[i], alpha, mat.damage.m);
@@ -311,8 +367,8 @@ void FixDSPHIntegrate::setup(int)
   rho_lo_type.assign(atom->ntypes + 1, 0.0);
   rho_hi_type.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; ++t)
-    if (pair->handles_type(t)) {
-      const DSPH::Material &mat = pair->material_of_type(t);
+    if (model->handles_type(t)) {
+      const DSPH::Material &mat = model->material_of_type(t);
       cL_type[t] = mat.longitudinal_speed();
       rho_lo_type[t] = rho_lo * mat.rho0 * (1.0 + 1e-12);
       rho_hi_type[t] = rho_hi * mat.rho0 * (1.0 - 1e-12);
@@ -360,7 +416,7 @@ void FixDSPHIntegrate::initial_integrate(int)
   // the viscous force of the last evaluation acts over this half kick too
   store->ediss_local += dth * power_prev;
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
+    if (!(mask[i] & groupbit) || (mask[i] & prescribed_bits)) continue;
     const double dtfm = dth / (rmass ? rmass[i] : mass[type[i]]);
     for (int k = 0; k < 3; ++k) {
       v[i][k] += dtfm * f[i][k];
@@ -417,7 +473,7 @@ void FixDSPHIntegrate::advance_state()
   double *rho = scalar(RHO), *drho = scalar(DRHO), *D = scalar(DAMAGE);
   double **S = tensor(STRESS), **dS = tensor(DSTRESS);
   double **Sr = tensor(RUBBLE), **dSr = tensor(DRUBBLE);
-  const bool rubble = pair->damaged_stress() == DSPH::DamagedStress::Degrade;
+  const bool rubble = model->damaged_stress == DSPH::DamagedStress::Degrade;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     rho[i] += dt * drho[i];
@@ -435,15 +491,15 @@ void FixDSPHIntegrate::advance_damage(const double *rate_new)
   double **S = tensor(STRESS), **Sr = tensor(RUBBLE), **dSr = tensor(DRUBBLE);
   double **dS = tensor(DSTRESS), *drho = scalar(DRHO);
   double *rmass = atom->rmass, *mass = atom->mass;
-  const bool rubble = pair->damaged_stress() == DSPH::DamagedStress::Degrade;
+  const bool rubble = model->damaged_stress == DSPH::DamagedStress::Degrade;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double rate = 0.5 * (dD[i] + rate_new[i]);
     dD[i] = rate_new[i];
     if (!(rate > 0.0) && !(rubble && D[i] > 0.0)) continue;
-    const DSPH::Material &mat = pair->material_of_type(type[i]);
+    const DSPH::Material &mat = model->material_of_type(type[i]);
     const double vol = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
-    const double P = DSPH::pressure_linear(rho[i], mat.rho0, mat.K);
+    const double P = mat.pressure(rho[i]);
     // the damaged phase that was there over the step slides where its shear
     // left the friction cone (its trial step was taken in advance_state)
     if (rubble && D[i] > 0.0) {
@@ -469,7 +525,7 @@ void FixDSPHIntegrate::advance_damage(const double *rate_new)
           S_mid[k] = S[i][k] - 0.5 * dt * dS[i][k];
           Sr_mid[k] = Sr[i][k] - (D_old > 0.0 ? 0.5 * dt * dSr[i][k] : 0.0);
         }
-        const double P_mid = DSPH::pressure_linear(rho[i] - 0.5 * dt * drho[i], mat.rho0, mat.K);
+        const double P_mid = mat.pressure(rho[i] - 0.5 * dt * drho[i]);
         store->efrac_local += vol *
             (rubble ? DSPH::degrade_transfer(P_mid, S_mid, Sr_mid, D_old, D[i], mat.friction,
                                              mat.K, mat.G)
@@ -492,7 +548,7 @@ void FixDSPHIntegrate::final_integrate()
   int *type = atom->type, *mask = atom->mask;
 
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
+    if (!(mask[i] & groupbit) || (mask[i] & prescribed_bits)) continue;
     const double dtfm = dth / (rmass ? rmass[i] : mass[type[i]]);
     for (int k = 0; k < 3; ++k) v[i][k] += dtfm * f[i][k];
   }
@@ -523,7 +579,7 @@ void FixDSPHIntegrate::check_sanity(const char *where)
     bool finite = std::isfinite(rho[i]);
     for (int k = 0; k < 3; ++k) finite = finite && std::isfinite(x[i][k]) && std::isfinite(v[i][k]);
     for (int k = 0; k < 6; ++k) finite = finite && std::isfinite(S[i][k]);
-    const double ratio = rho[i] / pair->material_of_type(type[i]).rho0;
+    const double ratio = rho[i] / model->material_of_type(type[i]).rho0;
     // a fully damaged particle carries no tension: its density falling
     // below the band is a crack opening (its neighbours move away), not a
     // numerical failure; it must only stay positive
@@ -553,10 +609,10 @@ double FixDSPHIntegrate::stable_timestep()
   double dtmin = 1.0e300;
   double **v = atom->v;
   int *type = atom->type, *mask = atom->mask;
-  const double h = pair->smoothing_length();
+  const double h = model->h;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    const double c = pair->material_of_type(type[i]).longitudinal_speed();
+    const double c = model->material_of_type(type[i]).longitudinal_speed();
     const double vmag = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     dtmin = std::min(dtmin, cfl * h / (c + vmag));
   }

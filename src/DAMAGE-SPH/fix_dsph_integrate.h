@@ -1,10 +1,11 @@
 /* -*- c++ -*- DAMAGE-SPH: fix dsph/integrate
    Advances the per-particle state of pair_style dsph/solid: velocity Verlet
-   for x and v; in pre_force, dsph/solid's rate pass at the half-step
-   velocity, then density and stress advanced like positions (leapfrog) and
-   damage by the trapezoidal rule; the pair style then computes the forces
-   of the new state. The state is stored by fix DSPH/STATE (created here
-   when missing), so it survives replacing this fix. */
+   for x and v; in pre_force the rate pass (compute DSPH/RATES, created
+   here) at the half-step velocity, the stress rate, then density and
+   stress advanced like positions (leapfrog) and Grady-Kipp damage by the
+   trapezoidal rule; the pair style then computes the forces of the new
+   state. The state is stored by fix DSPH/STATE (created here when
+   missing), so it survives replacing this fix. */
 
 #ifdef FIX_CLASS
 // clang-format off
@@ -20,6 +21,10 @@ FixStyle(dsph/integrate,FixDSPHIntegrate);
 #include "dsph_state.h"
 
 #include <vector>
+
+namespace DSPH {
+struct SolidModel;
+}
 
 namespace LAMMPS_NS {
 
@@ -54,6 +59,9 @@ class FixDSPHIntegrate : public Fix {
   bigint nlimited_run_start;    // all ranks, at the setup of the current run
   class PairDSPHSolid *pair;
   class FixDSPHState *store;    // valid from init() to the end of the run
+  class ComputeDSPHRates *rates;
+  const DSPH::SolidModel *model;    // the state's, from init()
+  int prescribed_bits = 0;          // groups of fix dsph/ground: x, v, v_eval prescribed there
   DSPHState::View state;
 
   double *scalar(DSPHState::Scalar s) const { return state.scalar(s); }
@@ -66,6 +74,8 @@ class FixDSPHIntegrate : public Fix {
   double dissipated_energy();
   double fracture_energy();
   double friction_energy();    // slip of the damaged phase (damage_stress degrade)
+  // dS/dt (and that of the rubble deviator) from the rate pass
+  void stress_rates();
   // rho, S (and the rubble deviator) += dt * rate; then D^(1/3) += dt/2
   // (rate at the old + rate at the new state), the damaged phase's share
   // and its friction

@@ -25,7 +25,7 @@
 
 #include "fix_dsph_reservoir.h"
 
-#include "pair_dsph_solid.h"
+#include "fix_dsph_state.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -239,12 +239,12 @@ double FixDSPHReservoir::reduce(double local) const
 void FixDSPHReservoir::init()
 {
   if (!spacing_given) {
-    auto *pair = dynamic_cast<PairDSPHSolid *>(force->pair_match("dsph/solid", 1));
-    if (!pair)
+    const DSPH::SolidModel *model = FixDSPHState::model_of(modify);
+    if (!force->pair_match("dsph/solid", 1) || !model)
       error->all(FLERR,
                  "{} {}: no keyword spacing and no pair_style dsph/solid to take the particle "
                  "spacing dx from", CMD, id);
-    spacing = pair->particle_spacing();
+    spacing = model->dx;
   }
 
   int *mask = atom->mask;

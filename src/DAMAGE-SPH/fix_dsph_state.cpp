@@ -5,6 +5,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "dsph_compat.h"
 #include "dsph_restart.h"
 #include "error.h"
 #include "memory.h"
@@ -56,6 +57,11 @@ FixDSPHState::~FixDSPHState()
   for (int s = 0; s < NSCALAR; ++s) atom->remove_custom(state.index((Scalar) s), 1, 0);
   for (int t = 0; t < NTENSOR; ++t)
     atom->remove_custom(state.index((Tensor) t), 1, tensor_cols[t]);
+}
+
+FixDSPHState *FixDSPHState::of(Modify *modify)
+{
+  return dynamic_cast<FixDSPHState *>(DSPHCompat::find_fix_by_id(modify, fix_id));
 }
 
 /* ---------------------------------------------------------------------- */

@@ -6,7 +6,9 @@
    cap count). fix dsph/integrate creates it with ID DSPH_STATE when none
    exists and leaves it behind when it is deleted, so 'unfix' and 'fix'
    again (to change cfl, say) continue the same state. 'unfix DSPH_STATE'
-   discards the state. */
+   discards the state. It also holds the model (materials per type and the
+   discretisation, dsph_model.h) that pair_style dsph/solid publishes at
+   each init, which every other DAMAGE-SPH style reads. */
 
 #ifdef FIX_CLASS
 // clang-format off
@@ -19,6 +21,7 @@ FixStyle(DSPH/STATE,FixDSPHState);
 
 #include "fix.h"
 
+#include "dsph_model.h"
 #include "dsph_state.h"
 
 namespace LAMMPS_NS {
@@ -43,6 +46,25 @@ class FixDSPHState : public Fix {
   double memory_usage() override;
 
   const DSPHState::View &view() const { return state; }
+  // the state fix (ID DSPHState::fix_id), or nullptr
+  static FixDSPHState *of(class Modify *modify);
+  // its model once pair_style dsph/solid has published one, or nullptr
+  static const DSPH::SolidModel *model_of(class Modify *modify)
+  {
+    FixDSPHState *s = of(modify);
+    return (s && s->model.set()) ? &s->model : nullptr;
+  }
+
+  // the model of the last init of pair_style dsph/solid (set() is false
+  // before that)
+  DSPH::SolidModel model;
+
+  // what the ghosts hold, for the forward communications of the rate and
+  // the force pass: rho, S, D (and S_r) as sent at step state_sent_step
+  // to the ghosts of neighbour build state_sent_build; veval_sent: the
+  // rate pass of this step has sent v_eval (the force pass resets it)
+  bigint state_sent_step = -1, state_sent_build = -1;
+  bool veval_sent = false;
 
   // this rank's partial sums; the totals are MPI sums over the ranks
   double ediss_local = 0.0;    // artificial-viscosity dissipation

@@ -18,6 +18,7 @@
 #include "dsph_principal.h"
 #include "dsph_state.h"
 #include "dsph_viscosity.h"
+#include "fix_dsph_state.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -37,50 +38,33 @@ using namespace LAMMPS_NS;
 using namespace DSPHState;
 
 namespace {
-// forward communication: before pass 1 the ghosts need v_eval and rho (rho
-// only where the ghosts do not hold it yet from the last force pass), before
-// pass 2 the advanced rho, S and D, and with formulation corrected then also
-// the correction B^-T (4 values in 2D, 9 in 3D). In 2D (plane strain) the z
-// components v_z, S_xz, S_yz are zero and are not sent: per ghost and step
-// 2 + 6 values forward and 5 + 2 back instead of 4 + 8 and 10 + 3.
-enum { COMM_VEL_RHO, COMM_VEL, COMM_STATE, COMM_BCORR };
-// reverse communication: pass-1 rates, the viscous forces of pass 2, or the
+// forward communication: before the force pass the advanced rho, S and D
+// (and S_r with damage_stress degrade), v_eval where the rate pass of this
+// step did not send it (setup, run 0), and with formulation corrected then
+// also the correction B^-T (4 values in 2D, 9 in 3D). In 2D (plane strain)
+// the z components v_z, S_xz, S_yz are zero and are not sent.
+enum { COMM_VEL, COMM_STATE, COMM_BCORR };
+// reverse communication: the viscous forces of the force pass, or the
 // kernel moment of the force positions (formulation corrected)
-enum { REVERSE_RATES, REVERSE_VISC, REVERSE_MOMENT };
-// max(v_eval(3) + rho, rho + S(6) + D + S_r(6), B^-T(9)); S_r only with
+enum { REVERSE_VISC, REVERSE_MOMENT };
+// max(v_eval(3), rho + S(6) + D + S_r(6), B^-T(9)); S_r only with
 // damage_stress degrade
 constexpr int NFORWARD = 14;
-constexpr int NREVERSE = 19;    // drho, velocity gradient(9), kernel moment(9)
-
-// M += c a (x) g, row major 3x3; in 2D only the xy block (the rest is 0)
-template <int DIM>
-inline void add_outer(double *M, double c, double ax, double ay, double az, double gx, double gy,
-                      double gz)
-{
-  M[0] += c * ax * gx; M[1] += c * ax * gy;
-  M[3] += c * ay * gx; M[4] += c * ay * gy;
-  if (DIM == 3) {
-    M[2] += c * ax * gz;
-    M[5] += c * ay * gz;
-    M[6] += c * az * gx; M[7] += c * az * gy; M[8] += c * az * gz;
-  }
-}
+constexpr int NREVERSE = 9;    // kernel moment(9)
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
-    Pair(lmp), dx(0.0), hfac(1.25), h(0.0), cut_global(0.0),
-    kernel_type(DSPH::KernelType::CubicSpline), visc_alpha(1.0), visc_beta(1.0),
+    Pair(lmp), hfac(1.25), cut_global(0.0), visc_alpha(1.0), visc_beta(1.0),
     // defaults chosen by measurement (doc/validation/damage.md): the shifted
     // artificial stress adds no energy and makes no spurious damage, the
-    // degrade model keeps broken material's stress bounded
-    art_eps(0.6), art_n(4), art_mode(ART_SHIFTED), damage_model(DSPH::DamagedStress::Degrade), flaws(0), full_list(0), vgrad_correct(0), vgrad_adjoint(0), form_corrected(0), need_moment(0),
-    nsingular(0), singular_warned(0), flaw_seed(0), nmax(0), sig_rho2(nullptr),
-    art(nullptr), vgrad(nullptr), vmoment(nullptr), fvisc(nullptr), bcorr(nullptr), amat(nullptr),
-    xhalf(nullptr), pmass(nullptr),
-    pvol(nullptr), art_active(nullptr), art_fref(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0),
-    reverse_stage(0), rates_fresh(false), state_sent_step(-1), state_sent_build(-1)
+    // degrade model (the model's default) keeps broken material's stress
+    // bounded
+    art_eps(0.6), art_n(4), art_mode(ART_SHIFTED), nsingular(0), singular_warned(0),
+    store(nullptr), nmax(0), sig_rho2(nullptr), art(nullptr), vmoment(nullptr), fvisc(nullptr),
+    bcorr(nullptr), amat(nullptr), pmass(nullptr), pvol(nullptr), art_active(nullptr),
+    art_fref(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0), reverse_stage(0)
 {
   single_enable = 0;
   restartinfo = 0;    // like many-body styles: pair_style and pair_coeff are re-issued
@@ -129,8 +113,9 @@ void PairDSPHSolid::settings(int narg, char **arg)
                       "[artstress eps n [standard|dissipative|shifted]|off] [vgrad plain|adjoint|corrected] [formulation plain|corrected] "
                       "[neigh half|full] [flaws seed|off] [damage_stress principal|degrade]'");
   const char *cmd = "Pair style dsph/solid";
-  dx = DSPHArgs::number(error, FLERR, cmd, "dx", arg[0]);
-  if (dx <= 0.0) error->all(FLERR, "Pair style dsph/solid: particle spacing dx must be > 0, got {}", dx);
+  model.dx = DSPHArgs::number(error, FLERR, cmd, "dx", arg[0]);
+  if (model.dx <= 0.0)
+    error->all(FLERR, "Pair style dsph/solid: particle spacing dx must be > 0, got {}", model.dx);
 
   int iarg = 1;
   int vgrad_given = -1;
@@ -159,9 +144,9 @@ void PairDSPHSolid::settings(int narg, char **arg)
       need(1, "cubic or wendland");
       std::string k = arg[iarg + 1];
       if (k == "cubic")
-        kernel_type = DSPH::KernelType::CubicSpline;
+        model.kernel = DSPH::KernelType::CubicSpline;
       else if (k == "wendland")
-        kernel_type = DSPH::KernelType::WendlandC2;
+        model.kernel = DSPH::KernelType::WendlandC2;
       else
         error->all(FLERR, "Pair style dsph/solid: unknown kernel '{}' (allowed: cubic, wendland)", k);
       iarg += 2;
@@ -208,31 +193,32 @@ void PairDSPHSolid::settings(int narg, char **arg)
       if (which != "plain" && which != "adjoint" && which != "corrected")
         error->all(FLERR, "Pair style dsph/solid: vgrad must be plain, adjoint or corrected, got '{}'",
                    which);
-      vgrad_correct = (which == "corrected") ? 1 : 0;
-      vgrad_adjoint = (which == "adjoint") ? 1 : 0;
-      vgrad_given = vgrad_correct + 2 * vgrad_adjoint;
+      model.vgrad = (which == "corrected") ? DSPH::VelocityGradient::Corrected
+          : (which == "adjoint")           ? DSPH::VelocityGradient::Adjoint
+                                           : DSPH::VelocityGradient::Plain;
+      vgrad_given = (int) model.vgrad;
       iarg += 2;
     } else if (kw == "formulation") {
-      form_corrected = one_of("plain", "corrected");
+      model.formulation_corrected = one_of("plain", "corrected");
       iarg += 2;
     } else if (kw == "neigh") {
-      full_list = one_of("half", "full");
+      model.full_list = one_of("half", "full");
       iarg += 2;
     } else if (kw == "flaws") {
       need(1, "a random seed > 0, or off");
       if (strcmp(arg[iarg + 1], "off") == 0) {
-        flaws = 0;
+        model.flaws_seed = 0;
       } else {
-        flaw_seed = DSPHArgs::integer(error, FLERR, cmd, "flaws seed", arg[iarg + 1], LLONG_MIN,
-                                      LLONG_MAX);
-        if (flaw_seed <= 0)
+        const bigint seed = DSPHArgs::integer(error, FLERR, cmd, "flaws seed", arg[iarg + 1],
+                                              LLONG_MIN, LLONG_MAX);
+        if (seed <= 0)
           error->all(FLERR, "Pair style dsph/solid: flaws seed must be > 0, got {}", arg[iarg + 1]);
-        flaws = 1;
+        model.flaws_seed = (std::uint64_t) seed;
       }
       iarg += 2;
     } else if (kw == "damage_stress") {
-      damage_model = one_of("principal", "degrade") ? DSPH::DamagedStress::Degrade
-                                                    : DSPH::DamagedStress::Principal;
+      model.damaged_stress = one_of("principal", "degrade") ? DSPH::DamagedStress::Degrade
+                                                            : DSPH::DamagedStress::Principal;
       iarg += 2;
     } else
       error->all(FLERR,
@@ -241,18 +227,16 @@ void PairDSPHSolid::settings(int narg, char **arg)
                  "eps n the form standard, dissipative or shifted)", kw);
   }
   // the corrected formulation is built on the corrected velocity gradient
-  if (form_corrected && vgrad_given == 0)
+  const bool form_corrected = model.formulation_corrected;
+  if (form_corrected && vgrad_given == (int) DSPH::VelocityGradient::Plain)
     error->all(FLERR, "Pair style dsph/solid: formulation corrected uses the corrected velocity "
                       "gradient; it cannot be combined with vgrad plain (leave vgrad out, or "
                       "use vgrad corrected)");
-  if (form_corrected && vgrad_adjoint)
+  if (form_corrected && model.vgrad == DSPH::VelocityGradient::Adjoint)
     error->all(FLERR, "Pair style dsph/solid: formulation corrected has its own (corrected) velocity "
                       "gradient; it cannot be combined with vgrad adjoint");
-  // both correct the velocity gradient; only the formulation also the forces
-  need_moment = vgrad_correct || form_corrected;
-  h = hfac * dx;
-  cut_global = 2.0 * h;
-
+  model.h = hfac * model.dx;
+  cut_global = model.cutoff();
 }
 
 /* ----------------------------------------------------------------------
@@ -275,7 +259,7 @@ void PairDSPHSolid::coeff(int narg, char **arg)
   read_materials(arg[2], table);
 
   map_element2type(ntypes, arg + 3);
-  materials.clear();
+  model.materials.clear();
   for (int e = 0; e < nelements; ++e) {
     int found = -1;
     for (size_t k = 0; k < table.size(); ++k)
@@ -286,10 +270,12 @@ void PairDSPHSolid::coeff(int narg, char **arg)
       error->all(FLERR, "Pair coeff for dsph/solid: material '{}' is not in {} (it has: {})",
                  elements[e], arg[2], have);
     }
-    materials.push_back(table[found]);
+    model.materials.push_back(table[found]);
   }
+  // pair_coeff * * lists the materials in type order: element e is material e
+  model.material_of.assign(map, map + ntypes + 1);
   mat_cL.clear();
-  for (auto &m : materials) mat_cL.push_back(m.longitudinal_speed());
+  for (auto &m : model.materials) mat_cL.push_back(m.longitudinal_speed());
 }
 
 void PairDSPHSolid::read_materials(const char *file, std::vector<DSPH::Material> &out)
@@ -366,7 +352,8 @@ void PairDSPHSolid::init_style()
   if (!DSPHCompat::find_fix_by_style(modify, "dsph/integrate"))
     error->all(FLERR, "Pair style dsph/solid requires fix dsph/integrate (it advances the "
                       "particle state)");
-  if (!state.bind(atom))
+  store = FixDSPHState::of(modify);
+  if (!store || !state.bind(atom))
     error->all(FLERR, "Pair style dsph/solid: the per-particle state (custom per-atom arrays "
                       "dsph_rho, dsph_stress, ...) is missing; fix {} was deleted", fix_id);
   // the state is a rate form (rho and S are integrated in time, not
@@ -376,11 +363,15 @@ void PairDSPHSolid::init_style()
                       "are integrated in time, not functions of the positions, so there is no "
                       "potential energy to minimise; relax a scene with a damped run instead "
                       "(fix viscous, see examples/koyna)");
-  if (materials.empty()) error->all(FLERR, "Pair style dsph/solid: pair_coeff has not been set");
+  if (model.materials.empty())
+    error->all(FLERR, "Pair style dsph/solid: pair_coeff has not been set");
+  // force->init() comes before modify->init(): the fixes and computes
+  // read this model in their init
+  store->model = model;
   singular_warned = 0;    // the count of particles with the plain gradient, once per run
-  DSPHCompat::request_neighbor_list(this, neighbor, instance_me, full_list);
+  DSPHCompat::request_neighbor_list(this, neighbor, instance_me, model.full_list);
   // sum r.F over owned and ghost atoms is only the virial with a half list
-  no_virial_fdotr_compute = full_list ? 1 : 0;
+  no_virial_fdotr_compute = model.full_list ? 1 : 0;
 }
 
 double PairDSPHSolid::init_one(int i, int j)
@@ -391,7 +382,6 @@ double PairDSPHSolid::init_one(int i, int j)
 
 void PairDSPHSolid::destroy_work()
 {
-  memory->destroy(xhalf);
   memory->destroy(pmass);
   memory->destroy(pvol);
   memory->destroy(art_active);
@@ -400,7 +390,6 @@ void PairDSPHSolid::destroy_work()
   memory->destroy(pcL);
   memory->destroy(sig_rho2);
   memory->destroy(art);
-  memory->destroy(vgrad);
   memory->destroy(vmoment);
   memory->destroy(fvisc);
   memory->destroy(bcorr);
@@ -413,20 +402,30 @@ void PairDSPHSolid::grow_work(int n)
   destroy_work();
   memory->create(pmat, nmax, "pair:pmat");
   memory->create(pcL, nmax, "pair:pcL");
-  memory->create(xhalf, nmax, 3, "pair:xhalf");
   memory->create(pmass, nmax, "pair:pmass");
-  memory->create(pvol, nmax, "pair:pvol");
   memory->create(art_active, nmax, "pair:art_active");
   memory->create(art_fref, nmax, "pair:art_fref");
-  memory->create(vmoment, nmax, 9, "pair:vmoment");
   memory->create(fvisc, nmax, 4, "pair:fvisc");
-  if (form_corrected) {
+  if (model.formulation_corrected) {
+    memory->create(pvol, nmax, "pair:pvol");
+    memory->create(vmoment, nmax, 9, "pair:vmoment");
     memory->create(bcorr, nmax, 9, "pair:bcorr");
     memory->create(amat, nmax, 9, "pair:amat");
   }
   memory->create(sig_rho2, nmax, 6, "pair:sig_rho2");
   memory->create(art, nmax, 6, "pair:art");
-  memory->create(vgrad, nmax, 9, "pair:vgrad");
+}
+
+int PairDSPHSolid::list_kind() const
+{
+  return model.full_list ? DSPH::FULL_LIST
+      : force->newton_pair ? DSPH::HALF_NEWTON_ON
+                           : DSPH::HALF_NEWTON_OFF;
+}
+
+DSPH::NeighView PairDSPHSolid::neigh_view() const
+{
+  return DSPH::NeighView{list->inum, list->ilist, list->numneigh, list->firstneigh, NEIGHMASK};
 }
 
 /* ----------------------------------------------------------------------
@@ -449,14 +448,13 @@ void PairDSPHSolid::particle_stresses(int nall)
     if (im < 0) continue;
     pmass[i] = rmass ? rmass[i] : mass[type[i]];
     pcL[i] = mat_cL[im];
-    const DSPH::Material &mat = materials[im];
-    const double P = DSPH::pressure_linear(rhoe[i], mat.rho0, mat.K);
+    const DSPH::Material &mat = model.materials[im];
     double sig[6];
-    DSPH::acting_stress(damage_model, P, Se[i], Sr[i], De[i], sig);
+    DSPH::acting_stress(model.damaged_stress, mat.pressure(rhoe[i]), Se[i], Sr[i], De[i], sig);
     const double inv_rho2 = 1.0 / (rhoe[i] * rhoe[i]);
     for (int k = 0; k < 6; ++k) sig_rho2[i][k] = sig[k] * inv_rho2;
     // formulation corrected: sigma B^-T and the volume m/rho of the state
-    if (form_corrected) {
+    if (model.formulation_corrected) {
       pvol[i] = pmass[i] / rhoe[i];
       DSPH::stress_times_correction(sig, bcorr[i], 1.0, amat[i]);
     }
@@ -471,136 +469,6 @@ void PairDSPHSolid::particle_stresses(int nall)
 }
 
 /* ----------------------------------------------------------------------
-   L <- L B^-1: exact velocity gradient of any linear velocity field, also
-   at free surfaces where the kernel is cut (Randles & Libersky 1996; Bonet
-   & Lok 1999). A particle with too few neighbours to invert B keeps L.
-------------------------------------------------------------------------- */
-
-bool PairDSPHSolid::correct_gradient(double *L, double *B) const
-{
-  double inv[9];
-  // formulation corrected: a stricter threshold (see dsph_correction.h)
-  const double det_min = form_corrected ? DSPH::moment_det_min_formulation(domain->dimension)
-                                       : DSPH::kMomentDetMin;
-  if (!DSPH::moment_inverse(B, domain->dimension, inv, det_min)) return false;
-  DSPH::right_multiply(L, inv);
-  return true;
-}
-
-void PairDSPHSolid::particle_rates()
-{
-  int *type = atom->type;
-  double **S = state.tensor(STRESS), **dS = state.tensor(DSTRESS);
-  double **Sr = state.tensor(RUBBLE), **dSr = state.tensor(DRUBBLE);
-  double *drho = state.scalar(DRHO), *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
-  const double hdt = 0.5 * update->dt;
-  const bool plane = domain->dimension == 2;
-  const bool rubble = damage_model == DSPH::DamagedStress::Degrade;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    const int im = map[type[i]];
-    if (im < 0) continue;
-    const double G = materials[im].G;
-    if (vgrad_adjoint) {
-      const double inv_rho = 1.0 / rho[i];
-      for (int k = 0; k < 9; ++k) vgrad[i][k] *= inv_rho;
-    }
-    if (need_moment) {
-      correct_gradient(vgrad[i], vmoment[i]);
-      // formulation corrected: the density rate of the corrected gradient,
-      // so that the pressure work is the adjoint of the pressure force
-      if (form_corrected) drho[i] = -rho[i] * (vgrad[i][0] + vgrad[i][4] + vgrad[i][8]);
-    }
-    const double(*L)[3] = reinterpret_cast<const double(*)[3]>(vgrad[i]);
-    stress_rate(L, S[i], G, hdt, plane, dS[i]);
-    // the deviator of the damaged phase follows the same law (it exists
-    // once the particle is damaged)
-    if (rubble && D[i] > 0.0) stress_rate(L, Sr[i], G, hdt, plane, dSr[i]);
-  }
-}
-
-// midpoint rule: the rotation terms of a forward-Euler step would grow |S|
-void PairDSPHSolid::stress_rate(const double (*L)[3], const double *S, double G, double hdt,
-                                bool plane, double *dS)
-{
-  double mid[6];
-  if (plane) {
-    DSPH::deviatoric_stress_rate_plane(L, S, G, dS);
-    for (int k = 0; k < 6; ++k) mid[k] = S[k] + hdt * dS[k];
-    DSPH::deviatoric_stress_rate_plane(L, mid, G, dS);
-  } else {
-    DSPH::deviatoric_stress_rate(L, S, G, dS);
-    for (int k = 0; k < 6; ++k) mid[k] = S[k] + hdt * dS[k];
-    DSPH::deviatoric_stress_rate(L, mid, G, dS);
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-/* ----------------------------------------------------------------------
-   rate pass, called by fix dsph/integrate from pre_force: density rate and
-   velocity gradient at the half-step state, deviatoric stress rate
-------------------------------------------------------------------------- */
-
-void PairDSPHSolid::rate_pass()
-{
-  if (atom->nmax > nmax || (form_corrected && !bcorr)) grow_work(std::max(atom->nmax, nmax));
-  if (kernel_type == DSPH::KernelType::CubicSpline)
-    rates_for<DSPH::CubicSpline>();
-  else
-    rates_for<DSPH::WendlandC2>();
-  particle_rates();
-  rates_fresh = true;
-}
-
-template <class Shape> void PairDSPHSolid::rates_for()
-{
-  // the ghosts still hold the rho of the last force pass if that was the
-  // previous step and the ghosts have not been rebuilt since (only fix
-  // dsph/integrate changes rho, after this pass)
-  const bool ghost_rho = state_sent_step == update->ntimestep - 1 &&
-      state_sent_build == neighbor->lastcall;
-  comm_stage = ghost_rho ? COMM_VEL : COMM_VEL_RHO;
-  DSPHCompat::forward_comm(comm, this);
-  // per particle once, not per pair: mass, volume m/rho and the half-step
-  // position x - dt/2 v_eval (the gradients belong there, see eval_rates)
-  const int nall = atom->nlocal + atom->nghost;
-  double *drho = state.scalar(DRHO), *rho = state.scalar(RHO);
-  double **ve = state.tensor(V_EVAL), **x = atom->x;
-  double *rmass = atom->rmass, *mass = atom->mass;
-  int *type = atom->type;
-  const double hdt = 0.5 * update->dt;
-  for (int i = 0; i < nall; ++i) {
-    drho[i] = 0.0;
-    for (int k = 0; k < 9; ++k) vgrad[i][k] = 0.0;
-    if (need_moment)
-      for (int k = 0; k < 9; ++k) vmoment[i][k] = 0.0;
-    pmat[i] = map[type[i]];
-    if (pmat[i] < 0) continue;
-    pmass[i] = rmass ? rmass[i] : mass[type[i]];
-    pvol[i] = pmass[i] / rho[i];
-    for (int k = 0; k < 3; ++k) xhalf[i][k] = x[i][k] - hdt * ve[i][k];
-  }
-  if (domain->dimension == 2)
-    rates_dim<Shape, 2>();
-  else
-    rates_dim<Shape, 3>();
-}
-
-template <class Shape, int DIM> void PairDSPHSolid::rates_dim()
-{
-  const bool newton = force->newton_pair;
-  if (full_list) {
-    if (need_moment) eval_rates<Shape, DIM, 0, 1, 1>(); else if (vgrad_adjoint) eval_rates<Shape, DIM, 0, 1, 2>(); else eval_rates<Shape, DIM, 0, 1, 0>();
-  } else if (newton) {
-    if (need_moment) eval_rates<Shape, DIM, 1, 0, 1>(); else if (vgrad_adjoint) eval_rates<Shape, DIM, 1, 0, 2>(); else eval_rates<Shape, DIM, 1, 0, 0>();
-    reverse_stage = REVERSE_RATES;
-    DSPHCompat::reverse_comm(comm, this);
-  } else {
-    if (need_moment) eval_rates<Shape, DIM, 0, 0, 1>(); else if (vgrad_adjoint) eval_rates<Shape, DIM, 0, 0, 2>(); else eval_rates<Shape, DIM, 0, 0, 0>();
-  }
-}
-
-/* ----------------------------------------------------------------------
    forces of the current state; the state is not changed, so run 0, rerun
    and repeated evaluations are safe
 ------------------------------------------------------------------------- */
@@ -608,24 +476,21 @@ template <class Shape, int DIM> void PairDSPHSolid::rates_dim()
 void PairDSPHSolid::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (atom->nmax > nmax || (form_corrected && !bcorr)) grow_work(std::max(atom->nmax, nmax));
+  if (atom->nmax > nmax || (model.formulation_corrected && !bcorr))
+    grow_work(std::max(atom->nmax, nmax));
 
   // ghosts need v_eval for the viscosity; the rate pass of this step sent it
   // (rho follows with the state)
-  if (!rates_fresh) {
+  if (!store->veval_sent) {
     comm_stage = COMM_VEL;
     DSPHCompat::forward_comm(comm, this);
   }
-  const bool fresh = rates_fresh;
-  rates_fresh = false;
-  if (kernel_type == DSPH::KernelType::CubicSpline)
-    forces_of_state<DSPH::CubicSpline>(fresh);
-  else
-    forces_of_state<DSPH::WendlandC2>(fresh);
+  store->veval_sent = false;
+  forces_of_state();
   pvector[0] = (double) nsingular;
   // once per run, at its first force evaluation (setup): say how many
   // particles keep the plain gradient
-  if (form_corrected && !singular_warned) {
+  if (model.formulation_corrected && !singular_warned) {
     singular_warned = 1;
     bigint all = 0;
     MPI_Allreduce(&nsingular, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
@@ -636,55 +501,71 @@ void PairDSPHSolid::compute(int eflag, int vflag)
                             "number at each step", all,
                      DSPH::moment_det_min_formulation(domain->dimension));
   }
-
-  // elastic strain energy of the acting stress as the pair energy
-  if (eflag) {
-    int *type = atom->type;
-    double *rho = state.scalar(RHO), *rmass = atom->rmass, *mass = atom->mass;
-    double *D = state.scalar(DAMAGE);
-    double **S = state.tensor(STRESS), **Sr = state.tensor(RUBBLE);
-    for (int i = 0; i < atom->nlocal; ++i) {
-      const int im = map[type[i]];
-      if (im < 0) continue;
-      const DSPH::Material &mat = materials[im];
-      const double vol = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
-      const double e = vol *
-          DSPH::acting_energy_density(damage_model,
-                                      DSPH::pressure_linear(rho[i], mat.rho0, mat.K), S[i], Sr[i],
-                                      D[i], mat.K, mat.G);
-      if (eflag_global) eng_vdwl += e;
-      if (eflag_atom) eatom[i] += e;
-    }
-  }
+  if (eflag) tally_energy();
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
+// elastic strain energy of the acting stress as the pair energy
+void PairDSPHSolid::tally_energy()
+{
+  int *type = atom->type;
+  double *rho = state.scalar(RHO), *rmass = atom->rmass, *mass = atom->mass;
+  double *D = state.scalar(DAMAGE);
+  double **S = state.tensor(STRESS), **Sr = state.tensor(RUBBLE);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int im = map[type[i]];
+    if (im < 0) continue;
+    const DSPH::Material &mat = model.materials[im];
+    const double vol = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
+    const double e = vol *
+        DSPH::acting_energy_density(model.damaged_stress, mat.pressure(rho[i]), S[i], Sr[i], D[i],
+                                    mat.K, mat.G);
+    if (eflag_global) eng_vdwl += e;
+    if (eflag_atom) eatom[i] += e;
+  }
+}
+
+namespace {
+// the dispatch targets of the pair's passes
+struct MomentRun {
+  PairDSPHSolid &pair;
+  template <int SHAPE, int DIM_2, int LIST> void run() { pair.moment_pass<SHAPE, DIM_2, LIST>(); }
+};
+struct ForceRun {
+  PairDSPHSolid &pair;
+  template <int SHAPE, int DIM_2, int LIST, int VISC, int ART, int FORM> void run()
+  {
+    pair.force_pass<SHAPE, DIM_2, LIST, VISC, ART, FORM>();
+  }
+};
+struct ShiftedRun {
+  PairDSPHSolid &pair;
+  template <int SHAPE> void run() { pair.shifted_reference<SHAPE>(); }
+};
+}    // namespace
+
+void PairDSPHSolid::forces_of_state()
 {
   comm_stage = COMM_STATE;
   DSPHCompat::forward_comm(comm, this);
-  state_sent_step = update->ntimestep;
-  state_sent_build = neighbor->lastcall;
-  if (form_corrected) {
+  store->state_sent_step = update->ntimestep;
+  store->state_sent_build = neighbor->lastcall;
+  const int kernel = (int) model.kernel, dim_2 = domain->dimension - 2, listkind = list_kind();
+  if (model.formulation_corrected) {
     // the correction B^-T of the force positions, then to the ghosts (the
     // rate pass has B of the half-step positions: reused here it conserves
     // the energy as well, but not the angular momentum)
-    moment_pass<Shape>();
+    MomentRun moment{*this};
+    DSPH::dispatch(moment, DSPH::Choice<2>(kernel), DSPH::Choice<2>(dim_2),
+                   DSPH::Choice<3>(listkind));
+    correction_of_moment();
     comm_stage = COMM_BCORR;
     DSPHCompat::forward_comm(comm, this);
   }
   particle_stresses(atom->nlocal + atom->nghost);
   if (art_eps > 0.0 && art_mode == ART_SHIFTED) {
-    // per particle (owned and ghost) f^n at the spacing its density implies
-    const DSPH::Kernel<Shape> kernel(domain->dimension, h);
-    const double w_dx = kernel.w(dx);
-    double *rho = state.scalar(RHO);
-    for (int i = 0; i < atom->nlocal + atom->nghost; ++i) {
-      if (pmat[i] < 0) continue;
-      const double d = DSPH::artificial_stress_mean_spacing(dx, rho[i] / materials[pmat[i]].rho0,
-                                                            domain->dimension);
-      art_fref[i] = DSPH::artificial_stress_factor(kernel.w(d), w_dx, art_n);
-    }
+    ShiftedRun shifted{*this};
+    DSPH::dispatch(shifted, DSPH::Choice<2>(kernel));
   }
 
   const bool visc = (visc_alpha > 0.0 || visc_beta > 0.0);
@@ -694,27 +575,32 @@ template <class Shape> void PairDSPHSolid::forces_of_state(bool fresh)
     const int nall = atom->nlocal + atom->nghost;
     for (int i = 0; i < nall; ++i) fvisc[i][0] = fvisc[i][1] = fvisc[i][2] = fvisc[i][3] = 0.0;
   }
-  if (domain->dimension == 2)
-    forces_dim<Shape, 2>(visc);
-  else
-    forces_dim<Shape, 3>(visc);
-  if (book && force->newton_pair && !full_list) {
+  // artificial stress 0: none, 1: standard, 2: dissipative or shifted (the
+  // standard pair loop stays free of their per-pair tests)
+  const int artflag = (art_eps > 0.0) ? ((art_mode == ART_STANDARD) ? 1 : 2) : 0;
+  ForceRun forces{*this};
+  DSPH::dispatch(forces, DSPH::Choice<2>(kernel), DSPH::Choice<2>(dim_2),
+                 DSPH::Choice<3>(listkind), DSPH::Choice<2>(visc ? 1 : 0), DSPH::Choice<3>(artflag),
+                 DSPH::Choice<2>(model.formulation_corrected ? 1 : 0));
+  if (book && listkind == DSPH::HALF_NEWTON_ON) {
     reverse_stage = REVERSE_VISC;
     DSPHCompat::reverse_comm(comm, this);
   }
 }
 
-template <class Shape, int DIM> void PairDSPHSolid::forces_dim(bool visc)
+// artstress shifted: per particle (owned and ghost) f^n at the spacing its
+// density implies
+template <int SHAPE> void PairDSPHSolid::shifted_reference()
 {
-  // 0: no artificial stress, 1: standard, 2: dissipative or shifted (the
-  // standard pair loop stays free of their per-pair tests)
-  const int artflag = (art_eps > 0.0) ? ((art_mode == ART_STANDARD) ? 1 : 2) : 0;
-  if (full_list)
-    forces_for<Shape, DIM, 0, 1>(visc, artflag);
-  else if (force->newton_pair)
-    forces_for<Shape, DIM, 1, 0>(visc, artflag);
-  else
-    forces_for<Shape, DIM, 0, 0>(visc, artflag);
+  const DSPH::Kernel<DSPH::ShapeOf<SHAPE>> kernel(domain->dimension, model.h);
+  const double w_dx = kernel.w(model.dx);
+  double *rho = state.scalar(RHO);
+  for (int i = 0; i < atom->nlocal + atom->nghost; ++i) {
+    if (pmat[i] < 0) continue;
+    const double d = DSPH::artificial_stress_mean_spacing(
+        model.dx, rho[i] / model.materials[pmat[i]].rho0, domain->dimension);
+    art_fref[i] = DSPH::artificial_stress_factor(kernel.w(d), w_dx, art_n);
+  }
 }
 
 double PairDSPHSolid::viscous_power(double **v) const
@@ -727,88 +613,6 @@ double PairDSPHSolid::viscous_power(double **v) const
   return p;
 }
 
-template <class Shape, int DIM, int NEWTON, int FULL>
-void PairDSPHSolid::forces_for(bool visc, int artflag)
-{
-  if (form_corrected) {
-    if (visc) {
-      if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 1>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 1, 2, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 1>();
-    } else {
-      if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 1>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 0, 2, 1>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 1>();
-    }
-    return;
-  }
-  if (visc) {
-    if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 1, 1, 0>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 1, 2, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 1, 0, 0>();
-  } else {
-    if (artflag == 1) eval_forces<Shape, DIM, NEWTON, FULL, 0, 1, 0>(); else if (artflag == 2) eval_forces<Shape, DIM, NEWTON, FULL, 0, 2, 0>(); else eval_forces<Shape, DIM, NEWTON, FULL, 0, 0, 0>();
-  }
-}
-
-/* ----------------------------------------------------------------------
-   pass 1: density rate and velocity gradient at the half-step velocity
-------------------------------------------------------------------------- */
-
-// In 2D every z component (dz, v_z, the z gradient, S_xz, S_yz) is exactly
-// zero: DIM = 2 skips them, which changes no result, and the loops do half
-// the arithmetic.
-template <class Shape, int DIM, int NEWTON, int FULL, int CORR> void PairDSPHSolid::eval_rates()
-{
-  const int nlocal = atom->nlocal;
-  double *drho = state.scalar(DRHO);
-  double **ve = state.tensor(V_EVAL);
-  const DSPH::Kernel<Shape> kernel(DIM, h);
-  const double cutsq_global = cut_global * cut_global;
-
-  const int inum = list->inum;
-  int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
-  for (int ii = 0; ii < inum; ++ii) {
-    const int i = ilist[ii];
-    if (pmat[i] < 0) continue;
-    // the half-step velocity belongs to the half-step positions x - dt/2 v:
-    // gradients taken there keep a rigid rotation free of strain rate
-    const double vxi = ve[i][0], vyi = ve[i][1], vzi = (DIM == 3) ? ve[i][2] : 0.0;
-    const double xi = xhalf[i][0], yi = xhalf[i][1], zi = (DIM == 3) ? xhalf[i][2] : 0.0;
-    const double mi = pmass[i];
-    // CORR 2 (vgrad adjoint): the weights m_j (m_i), divided by the
-    // particle's own density in particle_rates()
-    const double ci = (CORR == 2) ? -mi : -pvol[i];
-    double drho_i = 0.0;
-    double *Li = vgrad[i];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (pmat[j] < 0) continue;
-      const double dxij = xi - xhalf[j][0], dyij = yi - xhalf[j][1];
-      const double dzij = (DIM == 3) ? zi - xhalf[j][2] : 0.0;
-      const double rsq = dxij * dxij + dyij * dyij + ((DIM == 3) ? dzij * dzij : 0.0);
-      if (rsq >= cutsq_global || rsq == 0.0) continue;
-      const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
-      const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
-      const double r = std::sqrt(rsq);
-      const double dwr = kernel.dwdr(r) / r;
-      const double gx = dwr * dxij, gy = dwr * dyij, gz = dwr * dzij;    // grad_i W_ij
-      const double dvg = dvx * gx + dvy * gy + ((DIM == 3) ? dvz * gz : 0.0);
-      const double mj = pmass[j];
-      // L_i -= m_j/rho_j dv (x) grad_i W ; L_j gets the same with m_i/rho_i
-      const double cj = (CORR == 2) ? -mj : -pvol[j];
-      drho_i += mj * dvg;
-      add_outer<DIM>(Li, cj, dvx, dvy, dvz, gx, gy, gz);
-      // B_i += V_j (x_j - x_i) (x) grad_i W; the same form for j
-      if (CORR == 1) add_outer<DIM>(vmoment[i], cj, dxij, dyij, dzij, gx, gy, gz);
-      if (!FULL && (NEWTON || j < nlocal)) {
-        drho[j] += mi * dvg;
-        add_outer<DIM>(vgrad[j], ci, dvx, dvy, dvz, gx, gy, gz);
-        if (CORR == 1) add_outer<DIM>(vmoment[j], ci, dxij, dyij, dzij, gx, gy, gz);
-      }
-    }
-    drho[i] += drho_i;
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
 /* ----------------------------------------------------------------------
    formulation corrected: the kernel moment B at the force positions with
    the volumes of the state, and per owned particle C = B^-T (the identity
@@ -818,9 +622,36 @@ template <class Shape, int DIM, int NEWTON, int FULL, int CORR> void PairDSPHSol
    vanishes (angular momentum is conserved).
 ------------------------------------------------------------------------- */
 
-template <class Shape> void PairDSPHSolid::moment_pass()
+namespace {
+template <class Shape, int DIM> struct MomentPass {
+  const DSPH::Kernel<Shape> kernel;
+  double **vmoment;
+  const double *pvol;
+  double ci;
+  double *Bi;
+
+  DSPH_ALWAYS_INLINE void begin(int i)
+  {
+    ci = -pvol[i];
+    Bi = vmoment[i];
+  }
+  DSPH_ALWAYS_INLINE void pair(int, int j, double dxij, double dyij, double dzij, double, double r,
+                               bool jown)
+  {
+    const double dwr = kernel.dwdr(r) / r;
+    const double gx = dwr * dxij, gy = dwr * dyij, gz = dwr * dzij;    // grad_i W_ij
+    // B_i += V_j (x_j - x_i) (x) grad_i W; the same form for j
+    DSPH::add_outer<DIM>(Bi, -pvol[j], dxij, dyij, dzij, gx, gy, gz);
+    if (jown) DSPH::add_outer<DIM>(vmoment[j], ci, dxij, dyij, dzij, gx, gy, gz);
+  }
+  DSPH_ALWAYS_INLINE void end(int) {}
+};
+}    // namespace
+
+template <int SHAPE, int DIM_2, int LIST> void PairDSPHSolid::moment_pass()
 {
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  constexpr int DIM = DIM_2 + 2;
+  const int nall = atom->nlocal + atom->nghost;
   double *rho = state.scalar(RHO);
   double *rmass = atom->rmass, *mass = atom->mass;
   int *type = atom->type;
@@ -831,13 +662,21 @@ template <class Shape> void PairDSPHSolid::moment_pass()
     pmass[i] = rmass ? rmass[i] : mass[type[i]];
     pvol[i] = pmass[i] / rho[i];
   }
-  if (domain->dimension == 2)
-    moment_dim<Shape, 2>();
-  else
-    moment_dim<Shape, 3>();
+  MomentPass<DSPH::ShapeOf<SHAPE>, DIM> pass{DSPH::Kernel<DSPH::ShapeOf<SHAPE>>(DIM, model.h),
+                                             vmoment, pvol, 0.0, nullptr};
+  DSPH::visit_pairs<DIM, LIST>(neigh_view(), pmat, atom->x, cut_global * cut_global, atom->nlocal,
+                               pass);
+  if (LIST == DSPH::HALF_NEWTON_ON) {
+    reverse_stage = REVERSE_MOMENT;
+    DSPHCompat::reverse_comm(comm, this);
+  }
+}
+
+void PairDSPHSolid::correction_of_moment()
+{
   nsingular = 0;
   const int dim = domain->dimension;
-  for (int i = 0; i < nlocal; ++i) {
+  for (int i = 0; i < atom->nlocal; ++i) {
     if (pmat[i] < 0) {
       for (int k = 0; k < 9; ++k) bcorr[i][k] = (k % 4 == 0) ? 1.0 : 0.0;
       continue;
@@ -847,249 +686,224 @@ template <class Shape> void PairDSPHSolid::moment_pass()
   }
 }
 
-template <class Shape, int DIM> void PairDSPHSolid::moment_dim()
-{
-  if (full_list)
-    eval_moment<Shape, DIM, 0, 1>();
-  else if (force->newton_pair) {
-    eval_moment<Shape, DIM, 1, 0>();
-    reverse_stage = REVERSE_MOMENT;
-    DSPHCompat::reverse_comm(comm, this);
-  } else
-    eval_moment<Shape, DIM, 0, 0>();
-}
-
-template <class Shape, int DIM, int NEWTON, int FULL> void PairDSPHSolid::eval_moment()
-{
-  const int nlocal = atom->nlocal;
-  double **x = atom->x;
-  const DSPH::Kernel<Shape> kernel(DIM, h);
-  const double cutsq_global = cut_global * cut_global;
-  const int inum = list->inum;
-  int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
-  for (int ii = 0; ii < inum; ++ii) {
-    const int i = ilist[ii];
-    if (pmat[i] < 0) continue;
-    const double xi = x[i][0], yi = x[i][1], zi = (DIM == 3) ? x[i][2] : 0.0;
-    const double ci = -pvol[i];
-    double *Bi = vmoment[i];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (pmat[j] < 0) continue;
-      const double dxij = xi - x[j][0], dyij = yi - x[j][1];
-      const double dzij = (DIM == 3) ? zi - x[j][2] : 0.0;
-      const double rsq = dxij * dxij + dyij * dyij + ((DIM == 3) ? dzij * dzij : 0.0);
-      if (rsq >= cutsq_global || rsq == 0.0) continue;
-      const double r = std::sqrt(rsq);
-      const double dwr = kernel.dwdr(r) / r;
-      const double gx = dwr * dxij, gy = dwr * dyij, gz = dwr * dzij;    // grad_i W_ij
-      // B_i += V_j (x_j - x_i) (x) grad_i W; the same form for j
-      add_outer<DIM>(Bi, -pvol[j], dxij, dyij, dzij, gx, gy, gz);
-      if (!FULL && (NEWTON || j < nlocal)) add_outer<DIM>(vmoment[j], ci, dxij, dyij, dzij, gx, gy, gz);
-    }
-  }
-}
-
 /* ----------------------------------------------------------------------
-   pass 2: stress divergence, artificial viscosity and artificial stress
+   the force pass: stress divergence, artificial viscosity and artificial
+   stress
 ------------------------------------------------------------------------- */
 
-template <class Shape, int DIM, int NEWTON, int FULL, int VISC, int ART, int FORM>
-void PairDSPHSolid::eval_forces()
-{
-  double **x = atom->x, **f = atom->f;
-  const int nlocal = atom->nlocal;
-  double *rho = state.scalar(RHO);
-  double **ve = state.tensor(V_EVAL);
+template <class Shape, int DIM, int VISC, int ART, int FORM> struct PairDSPHSolid::ForcePass {
+  // copies of what the loop reads, so that none of it is reloaded per pair
+  PairDSPHSolid &p;
+  const DSPH::Kernel<Shape> kernel;
+  double **f, **ve, **fvisc;
+  const double *rho, *pcL, *pmass, *pvol, *art_fref;
+  double **sig_rho2, **amat, **art;
+  const int *art_active;
+  const double h, visc_alpha, visc_beta, inv_w_dx;
+  const int artn;
+  const bool art_diss, art_shift, tally, full, newton;
+  const int nlocal;
+  // per particle i
+  double cLi = 0.0, vxi = 0.0, vyi = 0.0, vzi = 0.0, mi = 0.0, rhoi = 0.0, pvi = 0.0;
+  const double *si = nullptr, *ai = nullptr, *ri = nullptr;
+  int arti = 0;
+  double fxi = 0.0, fyi = 0.0, fzi = 0.0;
 
-  const DSPH::Kernel<Shape> kernel(DIM, h);
-  const double cutsq_global = cut_global * cut_global;
-  const double inv_w_dx = 1.0 / kernel.w(dx);
-  const int artn = art_n;
-  const bool art_diss = ART == 2 && art_mode == ART_DISSIPATIVE;
-  const bool art_shift = ART == 2 && art_mode == ART_SHIFTED;
-  const bool tally = vflag_either;
+  ForcePass(PairDSPHSolid &pair, int list) :
+      p(pair), kernel(DIM, pair.model.h), f(pair.atom->f), ve(pair.state.tensor(V_EVAL)),
+      fvisc(pair.fvisc), rho(pair.state.scalar(RHO)), pcL(pair.pcL), pmass(pair.pmass),
+      pvol(pair.pvol), art_fref(pair.art_fref), sig_rho2(pair.sig_rho2), amat(pair.amat),
+      art(pair.art), art_active(pair.art_active), h(pair.model.h), visc_alpha(pair.visc_alpha),
+      visc_beta(pair.visc_beta), inv_w_dx(1.0 / kernel.w(pair.model.dx)), artn(pair.art_n),
+      art_diss(ART == 2 && pair.art_mode == ART_DISSIPATIVE),
+      art_shift(ART == 2 && pair.art_mode == ART_SHIFTED), tally(pair.vflag_either != 0),
+      full(list == DSPH::FULL_LIST), newton(list == DSPH::HALF_NEWTON_ON),
+      nlocal(pair.atom->nlocal)
+  {
+  }
 
-  const int inum = list->inum;
-  int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
+  DSPH_ALWAYS_INLINE void begin(int i)
+  {
+    cLi = pcL[i];
+    vxi = ve[i][0];
+    vyi = ve[i][1];
+    vzi = (DIM == 3) ? ve[i][2] : 0.0;
+    mi = pmass[i];
+    rhoi = rho[i];
+    si = sig_rho2[i];
+    ai = FORM ? amat[i] : nullptr;
+    pvi = FORM ? pvol[i] : 0.0;
+    ri = art[i];
+    arti = ART ? art_active[i] : 0;
+    fxi = fyi = fzi = 0.0;
+  }
 
-  for (int ii = 0; ii < inum; ++ii) {
-    const int i = ilist[ii];
-    if (pmat[i] < 0) continue;
-    const double cLi = pcL[i];
-    const double xi = x[i][0], yi = x[i][1], zi = (DIM == 3) ? x[i][2] : 0.0;
-    const double vxi = ve[i][0], vyi = ve[i][1], vzi = (DIM == 3) ? ve[i][2] : 0.0;
-    const double mi = pmass[i];
-    const double rhoi = rho[i];
-    const double *si = sig_rho2[i];
-    const double *ai = FORM ? amat[i] : nullptr;
-    const double pvi = FORM ? pvol[i] : 0.0;
-    const double *ri = art[i];
-    const int arti = ART ? art_active[i] : 0;
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
-
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (pmat[j] < 0) continue;
-      const double dxij = xi - x[j][0], dyij = yi - x[j][1];
-      const double dzij = (DIM == 3) ? zi - x[j][2] : 0.0;
-      const double rsq = dxij * dxij + dyij * dyij + ((DIM == 3) ? dzij * dzij : 0.0);
-      if (rsq >= cutsq_global || rsq == 0.0) continue;
-      const double r = std::sqrt(rsq);
-      double w = 0.0, dwdr;
-      const bool art_pair = ART && (arti || art_active[j]);
-      if (art_pair)
-        kernel.w_and_dwdr(r, w, dwdr);
-      else
-        dwdr = kernel.dwdr(r);
-      const double dwr = dwdr / r;
-      const double gx = dwr * dxij, gy = dwr * dyij, gz = dwr * dzij;    // grad_i W_ij
-      const double mj = pmass[j];
-      const bool jown = !FULL && (NEWTON || j < nlocal);
-
-      // T = sigma_i/rho_i^2 + sigma_j/rho_j^2 (- Pi) (+ f^n (R_i + R_j)),
-      // Voigt order xx yy zz xy xz yz; in 2D only xx, yy, xy act.
-      // formulation corrected: T holds only the viscous and artificial
-      // terms; the stress acts through V_i V_j (sigma_i C_i + sigma_j C_j)
-      double txx = 0.0, tyy = 0.0, txy = 0.0;
-      double tzz = 0.0, txz = 0.0, tyz = 0.0;
-      if (!FORM) {
-        const double *sj = sig_rho2[j];
-        txx = si[0] + sj[0];
-        tyy = si[1] + sj[1];
-        txy = si[3] + sj[3];
-        if (DIM == 3) {
-          tzz = si[2] + sj[2];
-          txz = si[4] + sj[4];
-          tyz = si[5] + sj[5];
-        }
-      }
-      if (VISC) {
-        const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
-        const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
-        const double vdotr = dvx * dxij + dvy * dyij + ((DIM == 3) ? dvz * dzij : 0.0);
-        if (vdotr < 0.0) {
-          const double pi = DSPH::monaghan_viscosity(vdotr, rsq, h, 0.5 * (cLi + pcL[j]),
-                                                     0.5 * (rhoi + rho[j]), visc_alpha, visc_beta);
-          txx -= pi;
-          tyy -= pi;
-          if (DIM == 3) tzz -= pi;
-          // kept apart so the integrator can book the work it does; [3]:
-          // half the pair's dissipation rate -F_ij.(v_i - v_j) >= 0 each
-          const double c = -mi * mj * pi;
-          const double half_diss = -0.5 * c * dwr * vdotr;
-          fvisc[i][0] += c * gx;
-          fvisc[i][1] += c * gy;
-          if (DIM == 3) fvisc[i][2] += c * gz;
-          fvisc[i][3] += half_diss;
-          if (jown) {
-            fvisc[j][0] -= c * gx;
-            fvisc[j][1] -= c * gy;
-            if (DIM == 3) fvisc[j][2] -= c * gz;
-            fvisc[j][3] += half_diss;
-          }
-        }
-      }
-      if (art_pair) {
-        double fn = DSPH::int_power(w * inv_w_dx, artn);
-        // shifted form: less its value at the pair's mean spacing, so a
-        // smoothly strained lattice feels almost none of it and only pairs
-        // closer than their neighbourhood are pushed apart
-        if (art_shift) fn = DSPH::artificial_stress_factor_shifted(fn, art_fref[i], art_fref[j]);
-        const double *rj = art[j];
-        if (!art_diss) {
-          txx += (ri[0] + rj[0]) * fn;
-          tyy += (ri[1] + rj[1]) * fn;
-          txy += (ri[3] + rj[3]) * fn;
-          if (DIM == 3) {
-            tzz += (ri[2] + rj[2]) * fn;
-            txz += (ri[4] + rj[4]) * fn;
-            tyz += (ri[5] + rj[5]) * fn;
-          }
-        } else {
-          // dissipative form: the pair force acts only while its power on
-          // the relative (half-step) velocity is <= 0, so it can only resist
-          // relative motion and never adds energy; its work is booked with
-          // the viscous forces
-          const double axx = (ri[0] + rj[0]) * fn, ayy = (ri[1] + rj[1]) * fn, axy = (ri[3] + rj[3]) * fn;
-          const double azz = (DIM == 3) ? (ri[2] + rj[2]) * fn : 0.0;
-          const double axz = (DIM == 3) ? (ri[4] + rj[4]) * fn : 0.0;
-          const double ayz = (DIM == 3) ? (ri[5] + rj[5]) * fn : 0.0;
-          const double c = mi * mj;
-          const double fax = c * (axx * gx + axy * gy + axz * gz);
-          const double fay = c * (axy * gx + ayy * gy + ayz * gz);
-          const double faz = (DIM == 3) ? c * (axz * gx + ayz * gy + azz * gz) : 0.0;
-          const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
-          const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
-          if (fax * dvx + fay * dvy + ((DIM == 3) ? faz * dvz : 0.0) <= 0.0) {
-            txx += axx;
-            tyy += ayy;
-            txy += axy;
-            if (DIM == 3) {
-              tzz += azz;
-              txz += axz;
-              tyz += ayz;
-            }
-            fvisc[i][0] += fax;
-            fvisc[i][1] += fay;
-            if (DIM == 3) fvisc[i][2] += faz;
-            if (jown) {
-              fvisc[j][0] -= fax;
-              fvisc[j][1] -= fay;
-              if (DIM == 3) fvisc[j][2] -= faz;
-            }
-          }
-        }
-      }
-      const double mm = mi * mj;
-      // F_i = m_i m_j (T . grad_i W)
-      double fx = 0.0, fy = 0.0, fz = 0.0;
-      if (!FORM || VISC || ART) {
-        if (DIM == 3) {
-          fx = mm * (txx * gx + txy * gy + txz * gz);
-          fy = mm * (txy * gx + tyy * gy + tyz * gz);
-          fz = mm * (txz * gx + tyz * gy + tzz * gz);
-        } else {
-          fx = mm * (txx * gx + txy * gy);
-          fy = mm * (txy * gx + tyy * gy);
-        }
-      }
-      // corrected: F_i += V_i V_j (A_i + A_j) . grad_i W, A = sigma B^-T
-      if (FORM) {
-        const double *aj = amat[j];
-        const double vv = pvi * pvol[j];
-        if (DIM == 3) {
-          fx += vv * ((ai[0] + aj[0]) * gx + (ai[1] + aj[1]) * gy + (ai[2] + aj[2]) * gz);
-          fy += vv * ((ai[3] + aj[3]) * gx + (ai[4] + aj[4]) * gy + (ai[5] + aj[5]) * gz);
-          fz += vv * ((ai[6] + aj[6]) * gx + (ai[7] + aj[7]) * gy + (ai[8] + aj[8]) * gz);
-        } else {
-          fx += vv * ((ai[0] + aj[0]) * gx + (ai[1] + aj[1]) * gy);
-          fy += vv * ((ai[3] + aj[3]) * gx + (ai[4] + aj[4]) * gy);
-        }
-      }
-      fxi += fx;
-      fyi += fy;
-      if (DIM == 3) fzi += fz;
-      if (jown) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        if (DIM == 3) f[j][2] -= fz;
-      }
-      if (tally) {
-        if (FULL)
-          ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dxij, dyij, dzij);
-        else
-          ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, dxij, dyij, dzij);
-      }
-    }
+  DSPH_ALWAYS_INLINE void end(int i)
+  {
     f[i][0] += fxi;
     f[i][1] += fyi;
     if (DIM == 3) f[i][2] += fzi;
   }
+
+  DSPH_ALWAYS_INLINE void pair(int i, int j, double dxij, double dyij, double dzij, double rsq,
+                               double r, bool jown)
+  {
+    double w = 0.0, dwdr;
+    const bool art_pair = ART && (arti || art_active[j]);
+    if (art_pair)
+      kernel.w_and_dwdr(r, w, dwdr);
+    else
+      dwdr = kernel.dwdr(r);
+    const double dwr = dwdr / r;
+    const double gx = dwr * dxij, gy = dwr * dyij, gz = dwr * dzij;    // grad_i W_ij
+    const double mj = pmass[j];
+
+    // T = sigma_i/rho_i^2 + sigma_j/rho_j^2 (- Pi) (+ f^n (R_i + R_j)),
+    // Voigt order xx yy zz xy xz yz; in 2D only xx, yy, xy act.
+    // formulation corrected: T holds only the viscous and artificial
+    // terms; the stress acts through V_i V_j (sigma_i C_i + sigma_j C_j)
+    double txx = 0.0, tyy = 0.0, txy = 0.0;
+    double tzz = 0.0, txz = 0.0, tyz = 0.0;
+    if (!FORM) {
+      const double *sj = sig_rho2[j];
+      txx = si[0] + sj[0];
+      tyy = si[1] + sj[1];
+      txy = si[3] + sj[3];
+      if (DIM == 3) {
+        tzz = si[2] + sj[2];
+        txz = si[4] + sj[4];
+        tyz = si[5] + sj[5];
+      }
+    }
+    if (VISC) {
+      const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
+      const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
+      const double vdotr = dvx * dxij + dvy * dyij + ((DIM == 3) ? dvz * dzij : 0.0);
+      if (vdotr < 0.0) {
+        const double pi = DSPH::monaghan_viscosity(vdotr, rsq, h, 0.5 * (cLi + pcL[j]),
+                                                   0.5 * (rhoi + rho[j]), visc_alpha,
+                                                   visc_beta);
+        txx -= pi;
+        tyy -= pi;
+        if (DIM == 3) tzz -= pi;
+        // kept apart so the integrator can book the work it does; [3]:
+        // half the pair's dissipation rate -F_ij.(v_i - v_j) >= 0 each
+        const double c = -mi * mj * pi;
+        const double half_diss = -0.5 * c * dwr * vdotr;
+        fvisc[i][0] += c * gx;
+        fvisc[i][1] += c * gy;
+        if (DIM == 3) fvisc[i][2] += c * gz;
+        fvisc[i][3] += half_diss;
+        if (jown) {
+          fvisc[j][0] -= c * gx;
+          fvisc[j][1] -= c * gy;
+          if (DIM == 3) fvisc[j][2] -= c * gz;
+          fvisc[j][3] += half_diss;
+        }
+      }
+    }
+    if (art_pair) {
+      double fn = DSPH::int_power(w * inv_w_dx, artn);
+      // shifted form: less its value at the pair's mean spacing, so a
+      // smoothly strained lattice feels almost none of it and only pairs
+      // closer than their neighbourhood are pushed apart
+      if (art_shift) fn = DSPH::artificial_stress_factor_shifted(fn, art_fref[i], art_fref[j]);
+      const double *rj = art[j];
+      if (!art_diss) {
+        txx += (ri[0] + rj[0]) * fn;
+        tyy += (ri[1] + rj[1]) * fn;
+        txy += (ri[3] + rj[3]) * fn;
+        if (DIM == 3) {
+          tzz += (ri[2] + rj[2]) * fn;
+          txz += (ri[4] + rj[4]) * fn;
+          tyz += (ri[5] + rj[5]) * fn;
+        }
+      } else {
+        // dissipative form: the pair force acts only while its power on
+        // the relative (half-step) velocity is <= 0, so it can only resist
+        // relative motion and never adds energy; its work is booked with
+        // the viscous forces
+        const double axx = (ri[0] + rj[0]) * fn, ayy = (ri[1] + rj[1]) * fn, axy = (ri[3] + rj[3]) * fn;
+        const double azz = (DIM == 3) ? (ri[2] + rj[2]) * fn : 0.0;
+        const double axz = (DIM == 3) ? (ri[4] + rj[4]) * fn : 0.0;
+        const double ayz = (DIM == 3) ? (ri[5] + rj[5]) * fn : 0.0;
+        const double c = mi * mj;
+        const double fax = c * (axx * gx + axy * gy + axz * gz);
+        const double fay = c * (axy * gx + ayy * gy + ayz * gz);
+        const double faz = (DIM == 3) ? c * (axz * gx + ayz * gy + azz * gz) : 0.0;
+        const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
+        const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
+        if (fax * dvx + fay * dvy + ((DIM == 3) ? faz * dvz : 0.0) <= 0.0) {
+          txx += axx;
+          tyy += ayy;
+          txy += axy;
+          if (DIM == 3) {
+            tzz += azz;
+            txz += axz;
+            tyz += ayz;
+          }
+          fvisc[i][0] += fax;
+          fvisc[i][1] += fay;
+          if (DIM == 3) fvisc[i][2] += faz;
+          if (jown) {
+            fvisc[j][0] -= fax;
+            fvisc[j][1] -= fay;
+            if (DIM == 3) fvisc[j][2] -= faz;
+          }
+        }
+      }
+    }
+    const double mm = mi * mj;
+    // F_i = m_i m_j (T . grad_i W)
+    double fx = 0.0, fy = 0.0, fz = 0.0;
+    if (!FORM || VISC || ART) {
+      if (DIM == 3) {
+        fx = mm * (txx * gx + txy * gy + txz * gz);
+        fy = mm * (txy * gx + tyy * gy + tyz * gz);
+        fz = mm * (txz * gx + tyz * gy + tzz * gz);
+      } else {
+        fx = mm * (txx * gx + txy * gy);
+        fy = mm * (txy * gx + tyy * gy);
+      }
+    }
+    // corrected: F_i += V_i V_j (A_i + A_j) . grad_i W, A = sigma B^-T
+    if (FORM) {
+      const double *aj = amat[j];
+      const double vv = pvi * pvol[j];
+      if (DIM == 3) {
+        fx += vv * ((ai[0] + aj[0]) * gx + (ai[1] + aj[1]) * gy + (ai[2] + aj[2]) * gz);
+        fy += vv * ((ai[3] + aj[3]) * gx + (ai[4] + aj[4]) * gy + (ai[5] + aj[5]) * gz);
+        fz += vv * ((ai[6] + aj[6]) * gx + (ai[7] + aj[7]) * gy + (ai[8] + aj[8]) * gz);
+      } else {
+        fx += vv * ((ai[0] + aj[0]) * gx + (ai[1] + aj[1]) * gy);
+        fy += vv * ((ai[3] + aj[3]) * gx + (ai[4] + aj[4]) * gy);
+      }
+    }
+    fxi += fx;
+    fyi += fy;
+    if (DIM == 3) fzi += fz;
+    if (jown) {
+      f[j][0] -= fx;
+      f[j][1] -= fy;
+      if (DIM == 3) f[j][2] -= fz;
+    }
+    if (tally) {
+      if (full)
+        p.ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dxij, dyij, dzij);
+      else
+        p.ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, fx, fy, fz, dxij, dyij, dzij);
+    }
+  }
+};
+
+template <int SHAPE, int DIM_2, int LIST, int VISC, int ART, int FORM>
+void PairDSPHSolid::force_pass()
+{
+  constexpr int DIM = DIM_2 + 2;
+  using Shape = DSPH::ShapeOf<SHAPE>;
+  ForcePass<Shape, DIM, VISC, ART, FORM> pass(*this, LIST);
+  DSPH::visit_pairs<DIM, LIST>(neigh_view(), pmat, atom->x, cut_global * cut_global, atom->nlocal,
+                               pass);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1098,27 +912,14 @@ int PairDSPHSolid::pack_forward_comm(int n, int *list, double *buf, int pbc_flag
 {
   double *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
   double **S = state.tensor(STRESS), **ve = state.tensor(V_EVAL), **Sr = state.tensor(RUBBLE);
-  const bool rubble = damage_model == DSPH::DamagedStress::Degrade;
-  // periodic images in a box deformed with 'remap v' move with the box
-  double dv[3] = {0.0, 0.0, 0.0};
-  const bool vremap = pbc_flag && domain->deform_vremap;
-  if (vremap) {
-    const double *hr = domain->h_rate;
-    dv[0] = pbc[0] * hr[0] + pbc[5] * hr[5] + pbc[4] * hr[4];
-    dv[1] = pbc[1] * hr[1] + pbc[3] * hr[3];
-    dv[2] = pbc[2] * hr[2];
-  }
+  const bool rubble = model.damaged_stress == DSPH::DamagedStress::Degrade;
+  const GhostVelocity velocity(domain, atom->mask, pbc_flag, pbc);
   const bool d3 = domain->dimension == 3;
-  int *mask = atom->mask;
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const int j = list[k];
-    if (comm_stage == COMM_VEL_RHO || comm_stage == COMM_VEL) {
-      const bool shift = vremap && (mask[j] & domain->deform_groupbit);
-      buf[m++] = ve[j][0] + (shift ? dv[0] : 0.0);
-      buf[m++] = ve[j][1] + (shift ? dv[1] : 0.0);
-      if (d3) buf[m++] = ve[j][2] + (shift ? dv[2] : 0.0);
-      if (comm_stage == COMM_VEL_RHO) buf[m++] = rho[j];
+    if (comm_stage == COMM_VEL) {
+      m += velocity.pack(ve[j], j, buf + m);
     } else if (comm_stage == COMM_BCORR) {
       if (!d3) {
         buf[m++] = bcorr[j][0];
@@ -1143,15 +944,14 @@ void PairDSPHSolid::unpack_forward_comm(int n, int first, double *buf)
 {
   double *rho = state.scalar(RHO), *D = state.scalar(DAMAGE);
   double **S = state.tensor(STRESS), **ve = state.tensor(V_EVAL), **Sr = state.tensor(RUBBLE);
-  const bool rubble = damage_model == DSPH::DamagedStress::Degrade;
+  const bool rubble = model.damaged_stress == DSPH::DamagedStress::Degrade;
   const bool d3 = domain->dimension == 3;
   int m = 0;
   for (int i = first; i < first + n; ++i) {
-    if (comm_stage == COMM_VEL_RHO || comm_stage == COMM_VEL) {
+    if (comm_stage == COMM_VEL) {
       ve[i][0] = buf[m++];
       ve[i][1] = buf[m++];
       ve[i][2] = d3 ? buf[m++] : 0.0;
-      if (comm_stage == COMM_VEL_RHO) rho[i] = buf[m++];
     } else if (comm_stage == COMM_BCORR) {
       if (!d3) {
         bcorr[i][0] = buf[m++];
@@ -1181,17 +981,11 @@ static const int kInPlane[4] = {0, 1, 3, 4};
 
 int PairDSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 {
-  double *drho = state.scalar(DRHO);
   const bool d3 = domain->dimension == 3;
   const int nc = d3 ? 9 : 4;
   int m = 0;
   for (int i = first; i < first + n; ++i) {
-    if (reverse_stage == REVERSE_RATES) {
-      buf[m++] = drho[i];
-      for (int k = 0; k < nc; ++k) buf[m++] = vgrad[i][d3 ? k : kInPlane[k]];
-      if (need_moment)
-        for (int k = 0; k < nc; ++k) buf[m++] = vmoment[i][d3 ? k : kInPlane[k]];
-    } else if (reverse_stage == REVERSE_MOMENT) {
+    if (reverse_stage == REVERSE_MOMENT) {
       for (int k = 0; k < nc; ++k) buf[m++] = vmoment[i][d3 ? k : kInPlane[k]];
     } else {
       buf[m++] = fvisc[i][0];
@@ -1205,18 +999,12 @@ int PairDSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 
 void PairDSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  double *drho = state.scalar(DRHO);
   const bool d3 = domain->dimension == 3;
   const int nc = d3 ? 9 : 4;
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const int j = list[k];
-    if (reverse_stage == REVERSE_RATES) {
-      drho[j] += buf[m++];
-      for (int c = 0; c < nc; ++c) vgrad[j][d3 ? c : kInPlane[c]] += buf[m++];
-      if (need_moment)
-        for (int c = 0; c < nc; ++c) vmoment[j][d3 ? c : kInPlane[c]] += buf[m++];
-    } else if (reverse_stage == REVERSE_MOMENT) {
+    if (reverse_stage == REVERSE_MOMENT) {
       for (int c = 0; c < nc; ++c) vmoment[j][d3 ? c : kInPlane[c]] += buf[m++];
     } else {
       fvisc[j][0] += buf[m++];
@@ -1229,8 +1017,7 @@ void PairDSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairDSPHSolid::memory_usage()
 {
-  // sig_rho2, art (6 each), vgrad, vmoment (9 each), fvisc (4), xhalf (3),
-  // pmass, pvol, pcL, art_fref; art_active, pmat; formulation corrected:
-  // bcorr, amat (9 each)
-  return (double) nmax * ((42 + (bcorr ? 18 : 0)) * sizeof(double) + 2 * sizeof(int));
+  // sig_rho2, art (6 each), fvisc (4), pmass, pcL, art_fref; art_active,
+  // pmat; formulation corrected: vmoment, bcorr, amat (9 each), pvol
+  return (double) nmax * ((19 + (bcorr ? 28 : 0)) * sizeof(double) + 2 * sizeof(int));
 }
