@@ -2,7 +2,10 @@
 """Run a DAMAGE-SPH input from Python (Debian's python3-lammps) and read the
 per-particle damage and stress as numpy arrays.
 
-    cd examples/notch && /usr/bin/python3 ../python/damage_stress.py in.notch
+    cd examples/notch && PYTHONPATH=../../python /usr/bin/python3 ../python/damage_stress.py in.notch
+
+(PYTHONPATH: the dsph module of the source tree; not needed once cmake
+--install has put it on Debian's python3 path.)
 
 Prints the number of particles, the largest damage, how many particles are
 damaged, the largest von Mises stress (compute dsph/stress/atom: the acting
@@ -10,10 +13,7 @@ stress) and the largest deviatoric stress component of fix dsph/integrate,
 and writes the arrays with the particles' ids to damage_stress.npz.
 """
 
-import os
 import sys
-
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 
 import numpy as np
 from lammps import lammps

@@ -30,7 +30,7 @@ cwd = os.path.join(top, "examples", "notch")
 script = os.path.join(SOURCE_DIR, "examples", "python", "damage_stress.py")
 p = subprocess.run([sys.executable, script, "in.notch"], cwd=cwd, stdout=subprocess.PIPE,
                    stderr=subprocess.STDOUT, universal_newlines=True, timeout=600,
-                   env=dict(os.environ, DSPH_PYTHON_LIB=lib))
+                   env=dict(os.environ, DSPH_PYTHON_LIB=lib, PYTHONPATH=os.path.join(SOURCE_DIR, "python")))
 out = p.stdout
 check(p.returncode == 0, "damage_stress.py ran in.notch from Python", out)
 line = [l for l in out.splitlines() if l.startswith("PYTHON ")]
