@@ -5,10 +5,10 @@ Koyna scene (and the extrapolated wall time of its full run), 1 vs 2 MPI
 ranks, and the MACHDYN anchors smd/ulsph and smd/tlsph run in the same
 LAMMPS executable as DAMAGE-SPH (loaded as a plugin).
 
-  bench/run_bench.py                      # all cases (6 to 7 minutes on 2 idle cores)
-  bench/run_bench.py --quick              # smoke run (under 30 s)
-  bench/run_bench.py --cases anchors,koyna --repeat 5
-  bench/run_bench.py --plot bench/results.csv   # draws bench/scaling.png
+  PYTHONPATH=python python3 bench/run_bench.py                      # all cases (6 to 7 minutes on 2 idle cores)
+  PYTHONPATH=python python3 bench/run_bench.py --quick              # smoke run (under 30 s)
+  PYTHONPATH=python python3 bench/run_bench.py --cases anchors,koyna --repeat 5
+  PYTHONPATH=python python3 bench/run_bench.py --plot bench/results.csv   # draws bench/scaling.png
 
 Wall time is LAMMPS' "Loop time" (the whole time step, all sections),
 the median of --repeat runs; the runs of one case are interleaved (A B C
@@ -29,6 +29,8 @@ import subprocess
 import sys
 import tempfile
 import time
+
+from dsph_analysis.lammps_log import parse_log
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
@@ -110,45 +112,6 @@ def busy_cores(interval=1.0):
     if t2 == t1:
         return None
     return (1.0 - (i2 - i1) / float(t2 - t1)) * (os.cpu_count() or 1)
-
-
-def parse_log(path):
-    """All runs of a LAMMPS log: list of dicts with loop, procs, steps,
-    natoms, sections, cpu, neighs; plus the SANITY/KOYNA lines."""
-    runs, extra = [], []
-    cur = None
-    dt = None
-    with open(path, errors="replace") as f:
-        for line in f:
-            m = re.match(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", line)
-            if m:
-                cur = dict(loop=float(m.group(1)), procs=int(m.group(2)), steps=int(m.group(3)),
-                           natoms=int(m.group(4)), sec={}, cpu=None, neighs=None, dt=dt)
-                runs.append(cur)
-                continue
-            m = re.match(r"timestep\s+(\S+)\s*$", line)   # the command as echoed, variables expanded
-            if m:
-                try:
-                    dt = float(m.group(1))
-                except ValueError:
-                    pass
-            if cur is None:
-                if line.startswith("SANITY") or line.startswith("KOYNA"):
-                    extra.append(line.strip())
-                continue
-            m = re.match(r"([\d.]+)% CPU use", line)
-            if m:
-                cur["cpu"] = float(m.group(1))
-            m = re.match(r"(Pair|Bond|Kspace|Neigh|Comm|Output|Modify|Other)\s*\|\s*(\S+)\s*\|\s*(\S+)", line)
-            if m:
-                # columns: min | avg | max; 'Other' has only avg
-                cur["sec"][m.group(1)] = float(m.group(3)) if m.group(1) != "Other" else float(m.group(2))
-            m = re.match(r"Ave neighs/atom = (\S+)", line)
-            if m:
-                cur["neighs"] = float(m.group(1))
-            if line.startswith("SANITY") or line.startswith("KOYNA"):
-                extra.append(line.strip())
-    return runs, extra
 
 
 class Runner:

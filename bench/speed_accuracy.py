@@ -5,9 +5,9 @@ the options of pair_style dsph/solid, and for smd/ulsph and smd/tlsph
 (MACHDYN) on the same problems, all in one LAMMPS executable (the
 PLUGIN+MACHDYN LAMMPS, DAMAGE-SPH loaded with plugin load), one core.
 
-  bench/speed_accuracy.py                    # all configurations, 3 repeats
-  bench/speed_accuracy.py --problems wave --repeat 5
-  bench/speed_accuracy.py --plot             # table + chart from the CSV only
+  PYTHONPATH=python python3 bench/speed_accuracy.py                    # all configurations, 3 repeats
+  PYTHONPATH=python python3 bench/speed_accuracy.py --problems wave --repeat 5
+  PYTHONPATH=python python3 bench/speed_accuracy.py --plot             # table + chart from the CSV only
 
 Problems (inputs bench/in.sa_wave, bench/in.sa_plate):
   wave   P-wave speed in a periodic box (examples/wave): error of the
@@ -31,14 +31,14 @@ import os
 import shutil
 import statistics
 import subprocess
-import sys
 import tempfile
 import time
 
+from dsph_analysis.lammps_log import parse_log
+from run_bench import busy_cores   # the harness beside this script
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
-from run_bench import parse_log, busy_cores  # noqa: E402
 
 CACHE = os.environ.get("DSPH_CACHE", "/var/cache/damage-sph")
 T_PLATE = 0.254129244        # thin-plate period of in.sa_plate [s] (plate.md)

@@ -37,7 +37,9 @@ set(DSPH_TEST_ENV
     "DSPH_BUILD_DIR=${CMAKE_BINARY_DIR}"
     "DSPH_LMP_2025=${DSPH_CACHE}/lammps-4Feb2025/bin/lmp"
     "DSPH_INTREE_LMP_2025=${DSPH_CACHE}/lammps-4Feb2025-dsph/bin/lmp"
-    "PYTHONDONTWRITEBYTECODE=1")
+    "PYTHONDONTWRITEBYTECODE=1"
+    # the analysis package (python/dsph_analysis) that some tests import or run
+    "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
 if(TARGET dsph_python)
   list(APPEND DSPH_TEST_ENV "DSPH_PYTHON_LIB=$<TARGET_FILE:dsph_python>")
 endif()

@@ -35,7 +35,7 @@ done
 if [ "${1:-}" != "--table" ]; then
   run_cases boundary_runs.md "${CASES[@]}"
 fi
-B=../../tools/koyna_boundary.py
+B="-m dsph_analysis.koyna_boundary"   # PYTHONPATH from cases.sh
 {
   echo "## Damaging dam (default reading), base 16 m deep"
   $PY $B --ref runs/b_ground142 runs/b_ground{142,110,90,76} runs/b_absorb{142,110,90,76} \

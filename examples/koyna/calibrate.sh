@@ -1,7 +1,7 @@
 #!/bin/bash
 # The calibration question (doc/validation/koyna.md): run koyna.in under
 # each candidate reading of the paper's forcing for 1 s of shaking, then
-# score the findings against the paper (tools/koyna_calibration.py).
+# score the findings against the paper (dsph_analysis.koyna_calibration).
 # Outputs go to runs/ (logs, series, spectra, dumps); the table is printed
 # and written to calibration_table.md. Two runs at a time (JOBS=...).
 #

@@ -1,11 +1,13 @@
 # Sourced by calibrate.sh and sensitivity.sh: run_cases TABLE CASE... runs
 # koyna.in once per CASE ("name|label|koyna.in variables") for TEND seconds
 # of shaking, JOBS at a time, into runs/, then scores the runs against the
-# paper (tools/koyna_calibration.py) into TABLE (and the screen).
+# paper (python -m dsph_analysis.koyna_calibration) into TABLE (and the screen).
 LMP=${LMP:-../../build/lmp}
 JOBS=${JOBS:-2}
 TEND=${TEND:-1.0}
 PY=${PY:-/usr/bin/python3}
+# the analysis package of the source tree (python/dsph_analysis)
+export PYTHONPATH=../../python${PYTHONPATH:+:$PYTHONPATH}
 
 run_case() {
   IFS='|' read -r name label vars <<< "$1"
@@ -27,5 +29,5 @@ run_cases() {
     IFS='|' read -r name label vars <<< "$c"
     args+=("runs/$name=$label")
   done
-  $PY ../../tools/koyna_calibration.py "${args[@]}" | tee "$table"
+  $PY -m dsph_analysis.koyna_calibration "${args[@]}" | tee "$table"
 }

@@ -1,4 +1,4 @@
-"""tools/koyna_odds.py, the failure odds over flaw seeds, on a small fast
+"""dsph_analysis.koyna_odds, the failure odds over flaw seeds, on a small fast
 Koyna scene (dx 2 m, 0.05 s settling, 0.15 s shaking) with 3 seeds:
 
 - the detachment number on synthetic lattices: intact, cut by a row of
@@ -20,10 +20,9 @@ import tempfile
 
 import numpy as np
 
-from lmprun import check, fail, LMP, SOURCE_DIR
+from lmprun import check, fail, LMP
 
-sys.path.insert(0, os.path.join(SOURCE_DIR, "tools"))
-import koyna_odds    # noqa: E402
+from dsph_analysis import koyna_odds
 
 # 1. detachment on a 20 x 30 lattice at dx = 1
 gx, gy = np.meshgrid(np.arange(20.0), np.arange(30.0))
@@ -43,18 +42,18 @@ check(koyna_odds.detached(x, y, diag, 1.0), "a diagonal line of D = 1 across: de
 # 2. the script on 3 seeds and the deterministic run
 out = tempfile.mkdtemp(prefix="dsph_odds_")
 scene = ["--var", "dx", "2.0", "--var", "tend", "0.15", "--var", "tsettle", "0.05"]
-script = os.path.join(SOURCE_DIR, "tools", "koyna_odds.py")
+ODDS = "dsph_analysis.koyna_odds"   # run as python3 -m, PYTHONPATH from ctest
 lmp = os.path.abspath(LMP)
 for seeds in ("1-3", "off"):
-    p = subprocess.run([sys.executable, script, "run", "--seeds", seeds, "--jobs", "2", "--outdir", out,
+    p = subprocess.run([sys.executable, "-m", ODDS, "run", "--seeds", seeds, "--jobs", "2", "--outdir", out,
                         "--lmp", lmp] + scene, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True, timeout=600)
     if p.returncode != 0:
-        fail("koyna_odds.py run --seeds {} failed".format(seeds), p.stdout)
-p = subprocess.run([sys.executable, script, "report", "--outdir", out, "--json", os.path.join(out, "s.json")],
+        fail("koyna_odds run --seeds {} failed".format(seeds), p.stdout)
+p = subprocess.run([sys.executable, "-m", ODDS, "report", "--outdir", out, "--json", os.path.join(out, "s.json")],
                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
 if p.returncode != 0:
-    fail("koyna_odds.py report failed", p.stdout)
+    fail("koyna_odds report failed", p.stdout)
 with open(os.path.join(out, "s.json")) as f:
     st = json.load(f)
 
@@ -92,6 +91,6 @@ check(abs(koyna_odds.wilson(0, 3)[1] - 1.96 ** 2 / (3 + 1.96 ** 2)) < 1e-12,
       "Wilson 0 of 3: upper bound z^2/(n + z^2) = {:.4f}".format(1.96 ** 2 / (3 + 1.96 ** 2)))
 
 # 3. restartable
-p = subprocess.run([sys.executable, script, "run", "--seeds", "1-3", "--outdir", out, "--lmp", lmp] + scene,
+p = subprocess.run([sys.executable, "-m", ODDS, "run", "--seeds", "1-3", "--outdir", out, "--lmp", lmp] + scene,
                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
 check(p.returncode == 0 and p.stdout.count(": kept") == 3, "a second run keeps the 3 finished seeds", p.stdout)

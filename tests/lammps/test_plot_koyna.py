@@ -1,4 +1,4 @@
-"""tools/plot_koyna.py draws its figures from a short Koyna run
+"""dsph_analysis.plot_koyna draws its figures from a short Koyna run
 (examples/koyna/koyna.in at dx = 2 m: 0.05 s settling, 0.12 s shaking, no
 images), in a temporary copy of examples/koyna, with Debian's python3 and
 matplotlib, as README command 1 runs it.
@@ -27,7 +27,10 @@ try:
 except ImportError:
     fail("matplotlib is not installed for {} (tools/setup-deps.sh installs it)".format(sys.executable))
 
-SCRIPT = os.path.join(SOURCE_DIR, "tools", "plot_koyna.py")
+# README command 1 runs PYTHONPATH=../../python python3 -m dsph_analysis.plot_koyna;
+# this copy of examples/koyna has no python/ two levels up: the source tree's
+PLOT = [sys.executable, "-m", "dsph_analysis.plot_koyna"]
+ENV = dict(os.environ, PYTHONPATH=os.path.join(SOURCE_DIR, "python"))
 HERE = example_copy("koyna")
 run(os.path.join(HERE, "koyna.in"), cwd=HERE,
     variables={"dx": 2.0, "tsettle": 0.05, "tend": 0.12, "img_every": 0, "tag": "k"})
@@ -36,9 +39,9 @@ for f in ("k_series.dat", "k.dump", "k_spectrum.dat"):
 
 out = os.path.join(HERE, "figures")
 os.makedirs(out)
-p = subprocess.run([sys.executable, SCRIPT, "k", "--outdir", out], cwd=HERE, stdout=subprocess.PIPE,
+p = subprocess.run(PLOT + ["k", "--outdir", out], cwd=HERE, env=ENV, stdout=subprocess.PIPE,
                    stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
-check(p.returncode == 0, "plot_koyna.py k --outdir figures ran", p.stdout)
+check(p.returncode == 0, "plot_koyna k --outdir figures ran", p.stdout)
 
 NAMES = ("fig2_early_waves", "fig3_fracture", "fig4_damage", "fig5_kinetic", "fig6_velocity", "fig7_elastic")
 written = sorted(l.split("wrote", 1)[1].strip() for l in p.stdout.splitlines() if "plot_koyna: wrote" in l)
@@ -65,7 +68,7 @@ check(shape["fig3_fracture"][1] == shape["fig6_velocity"][1] and
           shape["fig3_fracture"][0], shape["fig6_velocity"][0]))
 
 os.remove(os.path.join(HERE, "k_series.dat"))
-p = subprocess.run([sys.executable, SCRIPT, "k", "--outdir", out], cwd=HERE, stdout=subprocess.PIPE,
+p = subprocess.run(PLOT + ["k", "--outdir", out], cwd=HERE, env=ENV, stdout=subprocess.PIPE,
                    stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
 check(p.returncode != 0 and "k_series.dat" in p.stdout,
       "without k_series.dat it stops naming the file (exit {})".format(p.returncode), p.stdout)

@@ -1,5 +1,5 @@
 """Stability map (doc/validation/stability.md): one point of each failure
-class, run and classified by the map's own code (tools/stability_map.py:
+class, run and classified by the map's own code (dsph_analysis.stability_map:
 run_point, measure, classify), so that a method that should fail is seen to
 fail, and one that should not is seen to pass.
 
@@ -24,12 +24,10 @@ by round-off):
 """
 
 import os
-import sys
 
 from lmprun import check, example_tree, SOURCE_DIR
 
-sys.path.insert(0, os.path.join(SOURCE_DIR, "tools"))
-import stability_map as sm  # noqa: E402
+from dsph_analysis import stability_map as sm
 
 # the map runs its inputs in ROOT/examples/<problem>: a temporary copy of
 # the folders it needs, not the repository

@@ -1,10 +1,9 @@
-#!/usr/bin/python3
 """Figure of doc/validation/absorb.md: a P and an S pulse in a strip with
 absorbing (fix dsph/absorb) or free ends, examples/absorb/in.absorb.
 Left: energy in the strip (KE + elastic) over time, divided by the initial
 energy. Right: reflected energy fraction against the pulse half-width.
 
-  /usr/bin/python3 tools/plot_absorb.py [path/to/lmp]   (default build/lmp)
+  PYTHONPATH=python /usr/bin/python3 -m dsph_analysis.plot_absorb [path/to/lmp]   (default build/lmp)
 
 Runs LAMMPS 4 + 8 times (about 30 s on one core) and writes
 doc/validation/img/absorb_normal.png."""
@@ -18,7 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from . import SOURCE_DIR as HERE
 EX = os.path.join(HERE, "examples", "absorb")
 LMP = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "build", "lmp")
 OUT = os.path.join(HERE, "doc", "validation", "img", "absorb_normal.png")

@@ -1,10 +1,9 @@
-#!/usr/bin/python3
 """Final states of two colliding-ring runs side by side (examples/rings).
 
   cd examples/rings
   ../../build/lmp -in in.rings -var art "0.3 4" -log none && mv rings_art.data rings_standard.data
   ../../build/lmp -in in.rings -var art "0.6 4 shifted" -log none && mv rings_art.data rings_shifted.data
-  /usr/bin/python3 ../../tools/plot_rings_artstress.py rings_standard.data \\
+  PYTHONPATH=../../python /usr/bin/python3 -m dsph_analysis.plot_rings_artstress rings_standard.data \\
       "artstress 0.3 4 (standard): restitution 0.751, min distance 0.530 dx" rings_shifted.data \\
       "artstress 0.6 4 shifted: restitution 0.730, min distance 0.510 dx" ../../doc/validation/img/rings_artstress_shifted.png
 (the panel titles: restitution and min distance of each run's VERIFY line;

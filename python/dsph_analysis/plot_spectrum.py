@@ -1,8 +1,7 @@
-#!/usr/bin/env python3
 """Plot power spectral densities written by fix dsph/spectrum.
 
 Usage (from the repository root, Debian's python3 with matplotlib):
-  /usr/bin/python3 tools/plot_spectrum.py OUT.png LABEL=FILE [LABEL=FILE ...] [--fmax 50] [--mark 10]
+  PYTHONPATH=python /usr/bin/python3 -m dsph_analysis.plot_spectrum OUT.png LABEL=FILE [LABEL=FILE ...] [--fmax 50] [--mark 10]
 
 Each FILE is a fix dsph/spectrum output (comment header, then columns
 frequency and one PSD per value); the first PSD column is plotted on a log

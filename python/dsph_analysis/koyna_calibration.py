@@ -1,8 +1,7 @@
-#!/usr/bin/env python3
 """Score readings of the Koyna forcing against the paper's findings.
 
 Usage (after runs of examples/koyna/koyna.in with -var tag NAME):
-  /usr/bin/python3 tools/koyna_calibration.py NAME=LABEL [NAME=LABEL ...]
+  PYTHONPATH=python /usr/bin/python3 -m dsph_analysis.koyna_calibration NAME=LABEL [NAME=LABEL ...]
 
 Prints a Markdown table: one row per run, the measured findings and a score:
 first the paper's main finding, where and when the first crack starts (time
@@ -12,11 +11,9 @@ magnitudes among the readings that match the first crack.
 """
 
 import math
-import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from koyna_metrics import PAPER, measure  # noqa: E402
+from .koyna_metrics import PAPER, measure
 
 # finding -> (test on the measured dict, description of the tolerance)
 def _ratio_ok(v, ref, factor=1.5):

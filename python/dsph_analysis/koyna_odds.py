@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Failure odds of the Koyna dam over flaw seeds.
 
 With explicit Weibull flaws (koyna.in -var flaws SEED) every seed is one
@@ -17,9 +16,9 @@ nearest lattice sites (distance < 1.2 dx in the positions of the first
 frame). A crack one particle wide cuts such a chain; a diagonal one too.
 
 Usage (from the repository root; every run is one LAMMPS process):
-  python3 tools/koyna_odds.py run --seeds 1-20 --jobs 2 --outdir odds
-  python3 tools/koyna_odds.py run --seeds off --outdir odds      # deterministic
-  python3 tools/koyna_odds.py report --outdir odds --json odds.json --plot odds.png
+  PYTHONPATH=python python3 -m dsph_analysis.koyna_odds run --seeds 1-20 --jobs 2 --outdir odds
+  PYTHONPATH=python python3 -m dsph_analysis.koyna_odds run --seeds off --outdir odds      # deterministic
+  PYTHONPATH=python python3 -m dsph_analysis.koyna_odds report --outdir odds --json odds.json --plot odds.png
 Runs whose result.json exists are not repeated (restart after a stop by
 giving the same command). --var NAME VALUE is passed to koyna.in (e.g.
 --var tend 1.0); --np N runs each seed on N MPI ranks.
@@ -35,11 +34,8 @@ import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import koyna_metrics    # noqa: E402
+from . import koyna_metrics, SOURCE_DIR as ROOT
 
-ROOT = os.path.dirname(HERE)
 D_INTACT = 0.99
 NEIGH_DX = 1.2
 EDGE_ROWS = 3

@@ -1,8 +1,7 @@
-#!/usr/bin/env python3
 """Measure the Koyna findings of one run of examples/koyna/koyna.in.
 
 Usage (from examples/koyna, after a run):
-  python3 ../../tools/koyna_metrics.py [TAG] [--json]
+  PYTHONPATH=../../python python3 -m dsph_analysis.koyna_metrics [TAG] [--json]
 
 Reads TAG_series.dat, TAG.dump and TAG_spectrum.dat (TAG defaults to koyna)
 and prints, next to the paper's values (SPEC: Das & Cleary):

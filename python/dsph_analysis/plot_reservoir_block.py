@@ -1,9 +1,8 @@
-#!/usr/bin/python3
 """Pressure on the face of the driven block of examples/reservoir against
 Westergaard's parabola.
 
   cd examples/reservoir && ../../build/lmp -in in.reservoir -log log.reservoir
-  /usr/bin/python3 ../../tools/plot_reservoir_block.py [--img ../../doc/validation/img]
+  PYTHONPATH=../../python /usr/bin/python3 -m dsph_analysis.plot_reservoir_block [--img ../../doc/validation/img]
 
 Reads reservoir_face.dump (written at the peak ground acceleration a_g) and
 the a_g of the VERIFY reservoir_force line of log.reservoir; prints and draws

@@ -1,8 +1,7 @@
-#!/usr/bin/env python3
 """Figures of a run of examples/koyna/koyna.in, laid out like Das & Cleary's.
 
 Usage (from examples/koyna, after the run; Debian's python3 with matplotlib):
-  /usr/bin/python3 ../../tools/plot_koyna.py [TAG] [--outdir DIR] [--movie]
+  PYTHONPATH=../../python /usr/bin/python3 -m dsph_analysis.plot_koyna [TAG] [--outdir DIR] [--movie]
 
 Reads TAG_series.dat, TAG.dump and TAG_spectrum.dat (TAG defaults to koyna)
 and writes into DIR (default: the current folder):
@@ -19,7 +18,6 @@ import argparse
 import os
 import shutil
 import subprocess
-import sys
 
 import matplotlib
 
@@ -27,8 +25,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from koyna_metrics import cycle_mean, read_dump, read_series  # noqa: E402
+from .koyna_metrics import cycle_mean, read_dump, read_series  # noqa: E402
 
 FRACTURE_TIMES = (0.10, 0.15, 0.20, 0.26, 0.30, 0.38, 0.44, 1.0, 2.5)
 EARLY_TIMES = (0.02, 0.04, 0.06, 0.08)

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Stability map of the DAMAGE-SPH problems: where each method fails
 (doc/validation/stability.md).
 
@@ -35,9 +34,9 @@ plugin loaded (the same executable as bench/).
 Results go to a JSON file keyed by point; points already there are skipped
 (restartable). Usage:
 
-  python3 tools/stability_map.py run  [--problems block,bar] [--methods ...]
-  python3 tools/stability_map.py plot          # figure + markdown table
-  python3 tools/stability_map.py run --only 'block|plain/0.3 4|2.0|24'
+  PYTHONPATH=python python3 -m dsph_analysis.stability_map run  [--problems block,bar] [--methods ...]
+  PYTHONPATH=python python3 -m dsph_analysis.stability_map plot          # figure + markdown table
+  PYTHONPATH=python python3 -m dsph_analysis.stability_map run --only 'block|plain/0.3 4|2.0|24'
 
 Environment: DSPH_LMP (default build/lmp), DSPH_PLUGIN_LMP
 (/var/cache/damage-sph/lammps-plugin/bin/lmp), DSPH_PLUGIN_SO
@@ -55,7 +54,7 @@ import tempfile
 import textwrap
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from . import SOURCE_DIR as ROOT
 LMP = os.environ.get("DSPH_LMP", os.path.join(ROOT, "build", "lmp"))
 PLMP = os.environ.get("DSPH_PLUGIN_LMP", "/var/cache/damage-sph/lammps-plugin/bin/lmp")
 PSO = os.environ.get("DSPH_PLUGIN_SO", os.path.join(ROOT, "build", "dsphplugin.so"))
@@ -166,7 +165,7 @@ def koyna_vars(method, cfl, y, tmp):
 
 
 PROBE = """
-# ---- stability-map probes (tools/stability_map.py) ----
+# ---- stability-map probes (dsph_analysis.stability_map) ----
 compute         stab_close all coord/atom cutoff $(0.5*v_dx)
 variable        stab_isc atom c_stab_close>0
 compute         stab_nc all reduce sum v_stab_isc

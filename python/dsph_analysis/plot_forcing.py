@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Plots for doc/validation/forcing.md (fix dsph/ground).
 
   forcing_energy_balance.png  work done by the ground vs d(KE + E_el + PE) + E_diss
@@ -10,7 +9,7 @@
 
 Usage (from the repository root; see doc/validation/forcing.md for the runs):
 
-  /usr/bin/python3 tools/plot_forcing.py \
+  PYTHONPATH=python /usr/bin/python3 -m dsph_analysis.plot_forcing \
       --shake sine=DIR/shake_sine.dat --shake "El Centro"=DIR/shake_elcentro.dat \
       --record DIR/record_none.dat --record-linear DIR/record_linear.dat \
       --at2 data/accelerograms/elcentro_1940_ns.at2 --outdir doc/validation/img

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Fundamental frequency of the Koyna dam with an empty and a full reservoir
 (examples/koyna/koyna_reservoir.in), against a hand calculation with the
 same Westergaard added mass.
@@ -6,7 +5,7 @@ same Westergaard added mass.
   cd examples/koyna
   mpirun -np 2 ../../build/lmp -in koyna_reservoir.in -var reservoir empty -var modes yes -log log.reservoir_empty
   mpirun -np 2 ../../build/lmp -in koyna_reservoir.in -var reservoir full -var modes yes -log log.reservoir_full
-  /usr/bin/python3 ../../tools/reservoir_modes.py [--img ../../doc/validation/img]
+  PYTHONPATH=../../python /usr/bin/python3 -m dsph_analysis.reservoir_modes [--img ../../doc/validation/img]
 
 1. Frequencies: the crest displacement u(t) (relative to the ground) of the
    free vibration after the pulse is fitted with two damped sinusoids plus a

@@ -1,8 +1,7 @@
-#!/usr/bin/env python3
 """Compare Koyna runs with different bases against a reference run.
 
 Usage (from examples/koyna, after boundary.sh's runs):
-  python3 ../../tools/koyna_boundary.py --ref runs/b_ground142 TAG[=LABEL]... [--plot PNG] [--json]
+  PYTHONPATH=../../python python3 -m dsph_analysis.koyna_boundary --ref runs/b_ground142 TAG[=LABEL]... [--plot PNG] [--json]
 
 For every TAG (the -var tag of a koyna.in run; TAG.log, TAG_series.dat and
 TAG.dump are read) it prints the particles, the loop time and the dam's
@@ -23,17 +22,12 @@ change is.
 import argparse
 import json
 import math
-import os
 import re
-import sys
 
 import numpy as np
 
-_here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, _here)
-sys.path.insert(0, os.path.join(_here, os.pardir, "bench"))
-from koyna_metrics import cycle_mean, read_series  # noqa: E402
-from run_bench import parse_log  # noqa: E402  (LAMMPS log: loop time, ranks, CPU use)
+from .koyna_metrics import cycle_mean, read_series
+from .lammps_log import parse_log  # loop time, ranks, CPU use
 
 TOL = 0.05
 FMAX = 50.0
