@@ -24,8 +24,14 @@ set(DSPH_PLUGIN_LMP "${DSPH_CACHE}/lammps-plugin/bin/lmp" CACHE FILEPATH
     "LAMMPS with the PLUGIN package (tools/build-lammps.sh) for the plugin tests")
 set(DSPH_SYSTEM_LMP "/usr/bin/lmp" CACHE FILEPATH "Debian's lmp, the reference for driver tests")
 
-# Every LAMMPS-driven test is a Python script in lammps/ run with the paths
-# it needs in its environment; one ctest test per script (or per case).
+# Every LAMMPS-driven test is a Python script run with the paths it needs in
+# its environment; one ctest test per script, named lammps.<script without
+# test_>, labelled lammps and by its folder:
+#   lammps/styles/    one style's behaviour: closed forms, messages, ranks, restarts
+#   lammps/examples/  the examples and their analyses against theory and the paper
+#   lammps/install/   builds, installs, plugins, LAMMPS versions, Python, the tree
+# with the helpers they share (lmprun.py, dsph_inputs.py, lammps2025.py) in
+# lammps/common/, which PYTHONPATH puts on their import path.
 set(DSPH_TEST_ENV
     "DSPH_LMP=$<TARGET_FILE:lmp>"
     "DSPH_PLUGIN_SO=$<TARGET_FILE:dsphplugin>"
@@ -38,8 +44,9 @@ set(DSPH_TEST_ENV
     "DSPH_LMP_2025=${DSPH_CACHE}/lammps-4Feb2025/bin/lmp"
     "DSPH_INTREE_LMP_2025=${DSPH_CACHE}/lammps-4Feb2025-dsph/bin/lmp"
     "PYTHONDONTWRITEBYTECODE=1"
-    # the analysis package (python/dsph_analysis) that some tests import or run
-    "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
+    # the shared helpers, and the analysis package (python/dsph_analysis)
+    # that some tests import or run
+    "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/lammps/common:${CMAKE_SOURCE_DIR}/python")
 if(TARGET dsph_python)
   list(APPEND DSPH_TEST_ENV "DSPH_PYTHON_LIB=$<TARGET_FILE:dsph_python>")
 endif()
@@ -52,19 +59,36 @@ endif()
 # passes): a test cannot read what an earlier run left in a shared temporary
 # folder, and the helpers fail a run that works in the source tree or whose
 # relative paths lead out of its temporary copy.
-function(dsph_lammps_test name script)
+function(dsph_lammps_test name kind script)
   add_test(NAME lammps.${name}
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lammps/lmprun.py
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lammps/common/lmprun.py
                    ${CMAKE_CURRENT_BINARY_DIR}/tmp/${name}
-                   ${CMAKE_CURRENT_SOURCE_DIR}/lammps/${script} ${ARGN}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/lammps/${kind}/${script} ${ARGN}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(lammps.${name} PROPERTIES ENVIRONMENT "${DSPH_TEST_ENV}" LABELS lammps
-                       TIMEOUT 600)
+  set_tests_properties(lammps.${name} PROPERTIES ENVIRONMENT "${DSPH_TEST_ENV}"
+                       LABELS "lammps;${kind}" TIMEOUT 600)
 endfunction()
 
-file(GLOB DSPH_LAMMPS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_*.py)
-foreach(script ${DSPH_LAMMPS_TESTS})
-  get_filename_component(fname ${script} NAME)
+# registered in the order of the script names, whatever their folder
+set(_dsph_scripts)
+foreach(kind styles examples install)
+  file(GLOB _found CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/lammps/${kind}
+       ${CMAKE_CURRENT_SOURCE_DIR}/lammps/${kind}/test_*.py)
+  foreach(fname ${_found})
+    list(APPEND _dsph_scripts "${fname}:${kind}")
+  endforeach()
+endforeach()
+list(SORT _dsph_scripts)
+set(_dsph_names)
+foreach(entry ${_dsph_scripts})
+  string(REPLACE ":" ";" entry "${entry}")
+  list(GET entry 0 fname)
+  list(GET entry 1 kind)
   string(REGEX REPLACE "^test_(.*)\\.py$" "\\1" name ${fname})
-  dsph_lammps_test(${name} ${fname})
+  # the test's name is the script's: one script name in two folders is an error
+  if(name IN_LIST _dsph_names)
+    message(FATAL_ERROR "tests/lammps: test_${name}.py in two folders")
+  endif()
+  list(APPEND _dsph_names ${name})
+  dsph_lammps_test(${name} ${kind} ${fname})
 endforeach()

@@ -133,7 +133,7 @@ TEST(Absorb, ObliqueIncidenceValues)
   EXPECT_FALSE(s30.evanescent);
   EXPECT_TRUE(s60.evanescent);    // critical angle asin(c_s/c_p) = 33.2 deg
   // energy fractions reflected as the incident kind and as the other (the
-  // table of the report; tests/lammps/test_absorb.py recomputes them)
+  // table of the report; tests/lammps/examples/test_absorb.py recomputes them)
   EXPECT_NEAR(p30.energy_same, 1.5948e-5, 1e-3 * 1.5948e-5);
   EXPECT_NEAR(p30.energy_other, 1.6181e-4, 1e-3 * 1.6181e-4);
   EXPECT_NEAR(p60.energy_same, 2.5178e-2, 1e-3 * 2.5178e-2);

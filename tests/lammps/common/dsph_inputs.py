@@ -3,6 +3,9 @@
 import os
 from lmprun import SOURCE_DIR
 
+# the elastic block of the parallel, restart and plugin tests
+ELASTIC_BLOCK = os.path.join(os.path.dirname(os.path.abspath(__file__)), "in.elastic_block")
+
 SOLIDS = os.path.join(SOURCE_DIR, "potentials", "test_solids.dsph")
 
 # 6 x 6 plane-strain particles at 0.01 m with the steel_like mass, before

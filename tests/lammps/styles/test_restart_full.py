@@ -1,4 +1,4 @@
-"""Restart with everything (tests/lammps/in.restart_full): a block of
+"""Restart with everything (tests/lammps/styles/in.restart_full): a block of
 damageable rock with Weibull flaws, shaken by fix dsph/ground, under
 gravity, with artificial viscosity and stress and a fix dsph/spectrum with
 append yes. run 2N must equal run N + write_restart + (another LAMMPS

@@ -5,6 +5,7 @@ runs the elastic block to the same energies as build/lmp."""
 import os
 import re
 from lmprun import run, thermo, check, fail, rel, SOURCE_DIR
+from dsph_inputs import ELASTIC_BLOCK
 
 host = os.environ.get("DSPH_PLUGIN_LMP", "")
 so = os.environ.get("DSPH_PLUGIN_SO", "")
@@ -25,8 +26,7 @@ check(kinds.get("dsph/stress/atom") == "compute", "dsph/stress/atom registered a
       out)
 
 # a real run through the plugin: same energies as the driver
-here = os.path.dirname(os.path.abspath(__file__))
-block = os.path.join(here, "in.elastic_block")
+block = ELASTIC_BLOCK
 v = {"potdir": os.path.join(SOURCE_DIR, "potentials"), "steps": 100}
 via_plugin = thermo(run("plugin load {}\ninclude {}\n".format(so, block), lmp=host, variables=v))[-1][-1]
 via_driver = thermo(run(block, variables=v))[-1][-1]

@@ -4,9 +4,9 @@ full neighbour lists, with neighbour rebuilds during the run, and in 3D."""
 
 import os
 from lmprun import run, thermo, check, rel, SOURCE_DIR
+from dsph_inputs import ELASTIC_BLOCK
 
-here = os.path.dirname(os.path.abspath(__file__))
-inp = os.path.join(here, "in.elastic_block")
+inp = ELASTIC_BLOCK
 pot = os.path.join(SOURCE_DIR, "potentials")
 TOL = 1e-9
 

@@ -9,9 +9,9 @@ round-off, which the second half of the test bounds."""
 import os
 import tempfile
 from lmprun import run, check, SOURCE_DIR
+from dsph_inputs import ELASTIC_BLOCK
 
-here = os.path.dirname(os.path.abspath(__file__))
-inp = os.path.join(here, "in.elastic_block")
+inp = ELASTIC_BLOCK
 pot = os.path.join(SOURCE_DIR, "potentials")
 
 

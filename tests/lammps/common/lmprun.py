@@ -7,6 +7,10 @@ Run as a script it is the launcher ctest starts every LAMMPS test with
 
     python3 lmprun.py SANDBOX TEST_SCRIPT [ARGS...]
 
+The tests import this module, dsph_inputs and lammps2025 (all in
+tests/lammps/common) and dsph_analysis (python/) through the PYTHONPATH
+CTest sets.
+
 SANDBOX (a folder of the build tree, one per test) is wiped and created
 afresh, becomes the test's TMPDIR (so every tempfile.mkdtemp of the test,
 and mpirun's session files, land in it) and is removed again when the test
@@ -33,7 +37,7 @@ import tempfile
 LMP = os.environ.get("DSPH_LMP", "build/lmp")
 MPIRUN = os.environ.get("DSPH_MPIRUN", "mpirun")
 SOURCE_DIR = os.environ.get("DSPH_SOURCE_DIR", os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))))
+    os.path.dirname(os.path.abspath(__file__))))))
 BUILD_DIR = os.environ.get("DSPH_BUILD_DIR", "")
 SANDBOX = os.environ.get("DSPH_TEST_SANDBOX", "")
 MPI_FLAGS = ["--allow-run-as-root", "--oversubscribe"]
@@ -274,7 +278,6 @@ def main(argv):
     os.environ["DSPH_TEST_SANDBOX"] = sandbox
     tempfile.tempdir = None
     sys.argv = [script] + argv[3:]
-    sys.path.insert(0, os.path.dirname(script))
     sys.stdout.flush()
     try:
         runpy.run_path(script, run_name="__main__")

@@ -7,6 +7,7 @@ import os
 import re
 
 from lmprun import run, check, fail, thermo, SOURCE_DIR
+from dsph_inputs import ELASTIC_BLOCK
 from lammps2025 import compare_examples, style_table
 
 host = os.environ.get("DSPH_LMP_2025", "")
@@ -40,8 +41,7 @@ for name in table:
 # to shift two of the 15 dumps by a step when the outputs are not told
 # (measured with the output_reset_dt call removed: steps 40 and 219 for 41
 # and 220)
-here = os.path.dirname(os.path.abspath(__file__))
-with open(os.path.join(here, "in.elastic_block")) as f:
+with open(ELASTIC_BLOCK) as f:
     block = f.read()
 for a, b in (("fix             int all dsph/integrate\n", "fix             int all dsph/integrate auto_dt yes\n"),
              ("timestep        3.0e-7\n", "timestep        1.0e-9\ndump            d all custom 1 dump.t.* id\n"
