@@ -18,18 +18,41 @@ Checks against the paper (Das & Cleary) and the energy books:
 - the fracture dissipation is positive and never decreases;
 - broken material carries bounded stress: after 0.2 s no fully damaged
   particle's von Mises stress exceeds 50 MPa (measured 0; principal: up to
-  248 MPa in the first 0.5 s)."""
+  248 MPa in the first 0.5 s).
+
+Before the run: koyna.in's own copies of the densities and of basalt's
+moduli (the masses, the settling damping and the time step need them
+before pair_coeff reads the materials file) equal the file's, and are the
+only place the input gives those numbers."""
 
 import os
+import re
 import tempfile
 
 import numpy as np
 
 from lmprun import run, check, fail, SOURCE_DIR
+from dsph_inputs import material
 
 EXAMPLE = os.path.join(SOURCE_DIR, "examples", "koyna", "koyna.in")
 POT = os.path.join(SOURCE_DIR, "potentials", "koyna.dsph")
 NECK = np.array([19.25, 66.5])
+
+with open(EXAMPLE) as f:
+    text = f.read()
+copies = {m.group(1): m.group(2) for m in
+          re.finditer(r"^variable\s+(rho_dam|rho_base|K_base|G_base)\s+equal\s+(\S+)", text, re.M)}
+basalt = material("basalt", POT)
+want = {"rho_dam": material("concrete", POT)["rho0"], "rho_base": basalt["rho0"], "K_base": basalt["K"],
+        "G_base": basalt["G"]}
+check({k: float(v) for k, v in copies.items()} == want,
+      "koyna.in's densities and basalt moduli {} are the materials file's {}".format(copies, want))
+check(all(material(c, POT)["rho0"] == want["rho_dam"] for c in ("concrete_elastic", "concrete_kcm3")),
+      "the three concrete variants share the density rho_dam")
+# 2400.0 also as 2400: the bare number, once
+bare = [v[:-2] if v.endswith(".0") else v for v in sorted(copies.values())]
+check(all(text.count(v) == 1 for v in bare), "each of {} appears once in koyna.in (no second copy)".format(
+    ", ".join(bare)))
 
 tmp = tempfile.mkdtemp(prefix="dsph_koyna_")
 out = run(EXAMPLE, np=2, cwd=tmp,
