@@ -138,7 +138,9 @@ endif()
 # cmake --install build [--prefix P] (default /usr/local): P/bin/lmp, which a
 # Debian shell finds before /usr/bin/lmp; P/lib/dsph/dsphplugin.so; and
 # python/dsph.py with libdsph_python.so in P/lib/python3/dist-packages
-# (on the path of Debian's python3 for P = /usr/local)
+# (on the path of Debian's python3 for P = /usr/local). python/dsph_analysis
+# stays in the source tree: its modules run and read the examples and doc/
+# there (PYTHONPATH=python).
 include(GNUInstallDirs)
 if(DSPH_BUILD_DRIVER)
   install(TARGETS lmp RUNTIME DESTINATION bin)
