@@ -85,6 +85,25 @@ set(DSPH_LAMMPS_DEFS LAMMPS_SMALLBIG LAMMPS_GZIP LAMMPS_PNG LAMMPS_JPEG
 add_library(dsph_physics INTERFACE)
 target_include_directories(dsph_physics INTERFACE ${CMAKE_SOURCE_DIR}/src/DAMAGE-SPH)
 target_link_libraries(dsph_physics INTERFACE PkgConfig::FFTW3 Eigen3::Eigen)
+# ... and the build holds them to it: each physics header is compiled on its
+# own with no LAMMPS (or MPI) include directory, so one that includes a
+# LAMMPS header, directly or through a plumbing header, fails the build.
+# The plumbing headers (LAMMPS adapters shared by the styles) are named here.
+set(DSPH_PLUMBING_HEADERS dsph_args.h dsph_compat.h dsph_restart.h dsph_state.h dsph_styles.h)
+file(GLOB DSPH_PHYSICS_HEADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/DAMAGE-SPH/dsph_*.h)
+set(_dsph_header_checks)
+foreach(_h ${DSPH_PHYSICS_HEADERS})
+  get_filename_component(_name ${_h} NAME)
+  if(_name IN_LIST DSPH_PLUMBING_HEADERS)
+    continue()
+  endif()
+  get_filename_component(_stem ${_h} NAME_WE)
+  set(_tu ${CMAKE_BINARY_DIR}/physics_header_check/${_stem}.cpp)
+  file(CONFIGURE OUTPUT ${_tu} CONTENT "#include \"${_name}\"\n")
+  list(APPEND _dsph_header_checks ${_tu})
+endforeach()
+add_library(dsph_physics_check OBJECT ${_dsph_header_checks})
+target_link_libraries(dsph_physics_check PRIVATE dsph_physics)
 
 file(GLOB DSPH_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/DAMAGE-SPH/*.cpp)
 list(FILTER DSPH_STYLE_SOURCES EXCLUDE REGEX "dsph_plugin\\.cpp$")
