@@ -745,128 +745,150 @@ template <class Shape, int DIM, int VISC, int ART, int FORM> struct PairDSPHSoli
     if (DIM == 3) f[i][2] += fzi;
   }
 
+  // T = sigma_i/rho_i^2 + sigma_j/rho_j^2 (- Pi) (+ f^n (R_i + R_j)),
+  // Voigt order xx yy zz xy xz yz; in 2D only xx, yy, xy act.
+  // formulation corrected: T holds only the viscous and artificial terms;
+  // the stress acts through V_i V_j (sigma_i C_i + sigma_j C_j)
+  struct Term {
+    int i, j;
+    double dx, dy, dz, rsq;
+    bool jown;
+    double w, dwr, gx, gy, gz, mj;    // kernel, grad_i W_ij, m_j
+    double txx, tyy, txy, tzz, txz, tyz;
+  };
+
   DSPH_ALWAYS_INLINE void pair(int i, int j, double dxij, double dyij, double dzij, double rsq,
                                double r, bool jown)
   {
-    double w = 0.0, dwdr;
+    Term q{i, j, dxij, dyij, dzij, rsq, jown, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+           0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    double dwdr;
     const bool art_pair = ART && (arti || art_active[j]);
     if (art_pair)
-      kernel.w_and_dwdr(r, w, dwdr);
+      kernel.w_and_dwdr(r, q.w, dwdr);
     else
       dwdr = kernel.dwdr(r);
-    const double dwr = dwdr / r;
-    const double gx = dwr * dxij, gy = dwr * dyij, gz = dwr * dzij;    // grad_i W_ij
-    const double mj = pmass[j];
-
-    // T = sigma_i/rho_i^2 + sigma_j/rho_j^2 (- Pi) (+ f^n (R_i + R_j)),
-    // Voigt order xx yy zz xy xz yz; in 2D only xx, yy, xy act.
-    // formulation corrected: T holds only the viscous and artificial
-    // terms; the stress acts through V_i V_j (sigma_i C_i + sigma_j C_j)
-    double txx = 0.0, tyy = 0.0, txy = 0.0;
-    double tzz = 0.0, txz = 0.0, tyz = 0.0;
+    q.dwr = dwdr / r;
+    q.gx = q.dwr * dxij;
+    q.gy = q.dwr * dyij;
+    q.gz = q.dwr * dzij;
+    q.mj = pmass[j];
     if (!FORM) {
       const double *sj = sig_rho2[j];
-      txx = si[0] + sj[0];
-      tyy = si[1] + sj[1];
-      txy = si[3] + sj[3];
+      q.txx = si[0] + sj[0];
+      q.tyy = si[1] + sj[1];
+      q.txy = si[3] + sj[3];
       if (DIM == 3) {
-        tzz = si[2] + sj[2];
-        txz = si[4] + sj[4];
-        tyz = si[5] + sj[5];
+        q.tzz = si[2] + sj[2];
+        q.txz = si[4] + sj[4];
+        q.tyz = si[5] + sj[5];
       }
     }
-    if (VISC) {
-      const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
-      const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
-      const double vdotr = dvx * dxij + dvy * dyij + ((DIM == 3) ? dvz * dzij : 0.0);
-      if (vdotr < 0.0) {
-        const double pi = DSPH::monaghan_viscosity(vdotr, rsq, h, 0.5 * (cLi + pcL[j]),
-                                                   0.5 * (rhoi + rho[j]), visc_alpha,
-                                                   visc_beta);
-        txx -= pi;
-        tyy -= pi;
-        if (DIM == 3) tzz -= pi;
-        // kept apart so the integrator can book the work it does; [3]:
-        // half the pair's dissipation rate -F_ij.(v_i - v_j) >= 0 each
-        const double c = -mi * mj * pi;
-        const double half_diss = -0.5 * c * dwr * vdotr;
-        fvisc[i][0] += c * gx;
-        fvisc[i][1] += c * gy;
-        if (DIM == 3) fvisc[i][2] += c * gz;
-        fvisc[i][3] += half_diss;
-        if (jown) {
-          fvisc[j][0] -= c * gx;
-          fvisc[j][1] -= c * gy;
-          if (DIM == 3) fvisc[j][2] -= c * gz;
-          fvisc[j][3] += half_diss;
-        }
-      }
+    if (VISC) viscosity(q);
+    if (art_pair) artificial_stress(q);
+    apply(q);
+  }
+
+  // Monaghan's artificial viscosity, kept apart in fvisc so the integrator
+  // can book the work it does; [3]: half the pair's dissipation rate
+  // -F_ij.(v_i - v_j) >= 0 each
+  DSPH_ALWAYS_INLINE void viscosity(Term &q)
+  {
+    const int j = q.j;
+    const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
+    const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
+    const double vdotr = dvx * q.dx + dvy * q.dy + ((DIM == 3) ? dvz * q.dz : 0.0);
+    if (!(vdotr < 0.0)) return;
+    const double pi = DSPH::monaghan_viscosity(vdotr, q.rsq, h, 0.5 * (cLi + pcL[j]),
+                                               0.5 * (rhoi + rho[j]), visc_alpha, visc_beta);
+    q.txx -= pi;
+    q.tyy -= pi;
+    if (DIM == 3) q.tzz -= pi;
+    const double c = -mi * q.mj * pi;
+    const double half_diss = -0.5 * c * q.dwr * vdotr;
+    fvisc[q.i][0] += c * q.gx;
+    fvisc[q.i][1] += c * q.gy;
+    if (DIM == 3) fvisc[q.i][2] += c * q.gz;
+    fvisc[q.i][3] += half_diss;
+    if (q.jown) {
+      fvisc[j][0] -= c * q.gx;
+      fvisc[j][1] -= c * q.gy;
+      if (DIM == 3) fvisc[j][2] -= c * q.gz;
+      fvisc[j][3] += half_diss;
     }
-    if (art_pair) {
-      double fn = DSPH::int_power(w * inv_w_dx, artn);
-      // shifted form: less its value at the pair's mean spacing, so a
-      // smoothly strained lattice feels almost none of it and only pairs
-      // closer than their neighbourhood are pushed apart
-      if (art_shift) fn = DSPH::artificial_stress_factor_shifted(fn, art_fref[i], art_fref[j]);
-      const double *rj = art[j];
-      if (!art_diss) {
-        txx += (ri[0] + rj[0]) * fn;
-        tyy += (ri[1] + rj[1]) * fn;
-        txy += (ri[3] + rj[3]) * fn;
-        if (DIM == 3) {
-          tzz += (ri[2] + rj[2]) * fn;
-          txz += (ri[4] + rj[4]) * fn;
-          tyz += (ri[5] + rj[5]) * fn;
-        }
-      } else {
-        // dissipative form: the pair force acts only while its power on
-        // the relative (half-step) velocity is <= 0, so it can only resist
-        // relative motion and never adds energy; its work is booked with
-        // the viscous forces
-        const double axx = (ri[0] + rj[0]) * fn, ayy = (ri[1] + rj[1]) * fn, axy = (ri[3] + rj[3]) * fn;
-        const double azz = (DIM == 3) ? (ri[2] + rj[2]) * fn : 0.0;
-        const double axz = (DIM == 3) ? (ri[4] + rj[4]) * fn : 0.0;
-        const double ayz = (DIM == 3) ? (ri[5] + rj[5]) * fn : 0.0;
-        const double c = mi * mj;
-        const double fax = c * (axx * gx + axy * gy + axz * gz);
-        const double fay = c * (axy * gx + ayy * gy + ayz * gz);
-        const double faz = (DIM == 3) ? c * (axz * gx + ayz * gy + azz * gz) : 0.0;
-        const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
-        const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
-        if (fax * dvx + fay * dvy + ((DIM == 3) ? faz * dvz : 0.0) <= 0.0) {
-          txx += axx;
-          tyy += ayy;
-          txy += axy;
-          if (DIM == 3) {
-            tzz += azz;
-            txz += axz;
-            tyz += ayz;
-          }
-          fvisc[i][0] += fax;
-          fvisc[i][1] += fay;
-          if (DIM == 3) fvisc[i][2] += faz;
-          if (jown) {
-            fvisc[j][0] -= fax;
-            fvisc[j][1] -= fay;
-            if (DIM == 3) fvisc[j][2] -= faz;
-          }
-        }
+  }
+
+  DSPH_ALWAYS_INLINE void artificial_stress(Term &q)
+  {
+    const int i = q.i, j = q.j;
+    double fn = DSPH::int_power(q.w * inv_w_dx, artn);
+    // shifted form: less its value at the pair's mean spacing, so a
+    // smoothly strained lattice feels almost none of it and only pairs
+    // closer than their neighbourhood are pushed apart
+    if (art_shift) fn = DSPH::artificial_stress_factor_shifted(fn, art_fref[i], art_fref[j]);
+    const double *rj = art[j];
+    if (!art_diss) {
+      q.txx += (ri[0] + rj[0]) * fn;
+      q.tyy += (ri[1] + rj[1]) * fn;
+      q.txy += (ri[3] + rj[3]) * fn;
+      if (DIM == 3) {
+        q.tzz += (ri[2] + rj[2]) * fn;
+        q.txz += (ri[4] + rj[4]) * fn;
+        q.tyz += (ri[5] + rj[5]) * fn;
       }
+      return;
     }
-    const double mm = mi * mj;
-    // F_i = m_i m_j (T . grad_i W)
+    // dissipative form: the pair force acts only while its power on the
+    // relative (half-step) velocity is <= 0, so it can only resist
+    // relative motion and never adds energy; its work is booked with the
+    // viscous forces
+    const double axx = (ri[0] + rj[0]) * fn, ayy = (ri[1] + rj[1]) * fn, axy = (ri[3] + rj[3]) * fn;
+    const double azz = (DIM == 3) ? (ri[2] + rj[2]) * fn : 0.0;
+    const double axz = (DIM == 3) ? (ri[4] + rj[4]) * fn : 0.0;
+    const double ayz = (DIM == 3) ? (ri[5] + rj[5]) * fn : 0.0;
+    const double c = mi * q.mj;
+    const double fax = c * (axx * q.gx + axy * q.gy + axz * q.gz);
+    const double fay = c * (axy * q.gx + ayy * q.gy + ayz * q.gz);
+    const double faz = (DIM == 3) ? c * (axz * q.gx + ayz * q.gy + azz * q.gz) : 0.0;
+    const double dvx = vxi - ve[j][0], dvy = vyi - ve[j][1];
+    const double dvz = (DIM == 3) ? vzi - ve[j][2] : 0.0;
+    if (!(fax * dvx + fay * dvy + ((DIM == 3) ? faz * dvz : 0.0) <= 0.0)) return;
+    q.txx += axx;
+    q.tyy += ayy;
+    q.txy += axy;
+    if (DIM == 3) {
+      q.tzz += azz;
+      q.txz += axz;
+      q.tyz += ayz;
+    }
+    fvisc[i][0] += fax;
+    fvisc[i][1] += fay;
+    if (DIM == 3) fvisc[i][2] += faz;
+    if (q.jown) {
+      fvisc[j][0] -= fax;
+      fvisc[j][1] -= fay;
+      if (DIM == 3) fvisc[j][2] -= faz;
+    }
+  }
+
+  // F_i = m_i m_j (T . grad_i W) (+ V_i V_j (A_i + A_j) . grad_i W with
+  // A = sigma B^-T, formulation corrected), and its reaction on j
+  DSPH_ALWAYS_INLINE void apply(const Term &q)
+  {
+    const int i = q.i, j = q.j;
+    const double gx = q.gx, gy = q.gy, gz = q.gz;
+    const double mm = mi * q.mj;
     double fx = 0.0, fy = 0.0, fz = 0.0;
     if (!FORM || VISC || ART) {
       if (DIM == 3) {
-        fx = mm * (txx * gx + txy * gy + txz * gz);
-        fy = mm * (txy * gx + tyy * gy + tyz * gz);
-        fz = mm * (txz * gx + tyz * gy + tzz * gz);
+        fx = mm * (q.txx * gx + q.txy * gy + q.txz * gz);
+        fy = mm * (q.txy * gx + q.tyy * gy + q.tyz * gz);
+        fz = mm * (q.txz * gx + q.tyz * gy + q.tzz * gz);
       } else {
-        fx = mm * (txx * gx + txy * gy);
-        fy = mm * (txy * gx + tyy * gy);
+        fx = mm * (q.txx * gx + q.txy * gy);
+        fy = mm * (q.txy * gx + q.tyy * gy);
       }
     }
-    // corrected: F_i += V_i V_j (A_i + A_j) . grad_i W, A = sigma B^-T
     if (FORM) {
       const double *aj = amat[j];
       const double vv = pvi * pvol[j];
@@ -882,16 +904,16 @@ template <class Shape, int DIM, int VISC, int ART, int FORM> struct PairDSPHSoli
     fxi += fx;
     fyi += fy;
     if (DIM == 3) fzi += fz;
-    if (jown) {
+    if (q.jown) {
       f[j][0] -= fx;
       f[j][1] -= fy;
       if (DIM == 3) f[j][2] -= fz;
     }
     if (tally) {
       if (full)
-        p.ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dxij, dyij, dzij);
+        p.ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, q.dx, q.dy, q.dz);
       else
-        p.ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, fx, fy, fz, dxij, dyij, dzij);
+        p.ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, fx, fy, fz, q.dx, q.dy, q.dz);
     }
   }
 };
