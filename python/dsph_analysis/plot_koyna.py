@@ -6,10 +6,12 @@ Usage (from examples/koyna, after the run; Debian's python3 with matplotlib):
 Reads TAG_series.dat, TAG.dump and TAG_spectrum.dat (TAG defaults to koyna)
 and writes into DIR (default: the current folder):
   TAG_fig2_early_waves.png   von Mises stress of the early waves (0-70 MPa)
-  TAG_fig3_fracture.png      von Mises stress (0-300 MPa, --vmax) and damage at the paper's instants
+  TAG_fig3_fracture.png      von Mises stress (0-300 MPa, --vmax; and on the paper's 0-12.5 GPa
+                             scale) and damage at the paper's instants
   TAG_fig4_damage.png        damage fraction of the dam against time
   TAG_fig5_kinetic.png       kinetic energy (dam, base, total, cycle mean) and its PSD
-  TAG_fig6_velocity.png      velocity magnitude at the paper's instants
+  TAG_fig6_velocity.png      velocity magnitude at the paper's instants (the scale covers the
+                             largest speed in the panels)
   TAG_fig7_elastic.png       elastic energy (dam, base, total) and its PSD
   TAG_movie.mp4              damage and stress frames (--movie, needs ffmpeg)
 """
@@ -80,9 +82,16 @@ def speed(fr):
     return np.hypot(fr["vx"], fr["vy"])
 
 
-def fig_frames(tag, outdir, series, times, rows, name):
+def speed_scale(frames):
+    """Top of the velocity colour scale: the largest speed in the panels,
+    rounded up to a whole m/s, so that no particle is clipped."""
+    return float(np.ceil(max((speed(fr).max() for _, fr in frames), default=1.0)))
+
+
+def fig_frames(tag, outdir, series, times, rows, name, frames=None):
     """One row of panels per quantity, one panel per instant."""
-    frames = frames_at(tag, times, series["t"])
+    if frames is None:
+        frames = frames_at(tag, times, series["t"])
     if not frames:
         return None
     ncol = len(frames)
@@ -122,7 +131,9 @@ def fig_energy(tag, outdir, s, which, name, ylabel, peaks_paper):
     b.set_xlabel("frequency [Hz]")
     b.set_ylabel("PSD of " + ylabel + " [J$^2$/Hz]")
     b.legend(frameon=False, fontsize=8)
-    b.set_title("0 < t < {:.2f} s".format(t[-1]), fontsize=9)
+    # a line is resolved only if it is more than a bin or two from another
+    df = f[1] - f[0] if len(f) > 1 else float("nan")
+    b.set_title("0 < t < {:.2f} s, resolution {:.2g} Hz".format(t[-1], df), fontsize=9)
     fig.tight_layout()
     path = os.path.join(outdir, "{}_{}.png".format(tag, name))
     fig.savefig(path)
@@ -184,6 +195,7 @@ def main():
                    help="top of the von Mises colour scale of the fracture frames [MPa]")
     a = p.parse_args()
     s = read_series(a.tag + "_series.dat")
+    frames = frames_at(a.tag, a.times, s["t"])
     vm = ("von Mises stress [MPa]", "viridis")
     made = [
         fig_frames(a.tag, a.outdir, s, EARLY_TIMES,
@@ -191,10 +203,15 @@ def main():
         # during fracture the stresses reach the damage threshold (0.29 GPa)
         fig_frames(a.tag, a.outdir, s, a.times,
                    [(lambda f: f["c_sig[2]"], vm[0], vm[1], 0, a.vmax, 1e-6),
+                    # the paper's Fig. 3 scale, where its broken material's
+                    # stress (which grows without bound) sits
+                    (lambda f: f["c_sig[2]"], "von Mises [GPa], paper's scale", vm[1], 0, 12.5,
+                     1e-9),
                     (lambda f: f["d_dsph_damage"], "damage D", "inferno", 0, 1, 1.0)],
-                   "fig3_fracture"),
+                   "fig3_fracture", frames),
         fig_frames(a.tag, a.outdir, s, a.times,
-                   [(speed, "velocity magnitude [m/s]", "plasma", 0, 10, 1.0)], "fig6_velocity"),
+                   [(speed, "velocity magnitude [m/s]", "plasma", 0, speed_scale(frames), 1.0)],
+                   "fig6_velocity", frames),
         fig_damage(a.tag, a.outdir, s, not a.nopaper),
         fig_energy(a.tag, a.outdir, s, "KE", "fig5_kinetic", "kinetic energy",
                    () if a.nopaper else (0.5, 10.0, 19.8, 30.1, 40.2)),
