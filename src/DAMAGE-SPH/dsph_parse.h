@@ -10,7 +10,9 @@
      * underflow (a non-zero number below the smallest normal double,
        2.2e-308, e.g. 1e-400) is rejected too: no quantity of the package is
        that small in SI units, so it is a typo, not a zero;
-     * -0 is read as 0. */
+     * -0 is read as 0.
+   It also has the words of keyword values: the list of allowed values as
+   the messages write it, and the axis names x, y, z. */
 
 #ifndef DSPH_PARSE_H
 #define DSPH_PARSE_H
@@ -20,6 +22,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdlib>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
@@ -151,6 +154,38 @@ inline std::string describe_integer(NumberProblem p, const std::string &text, lo
     return "'" + text + "' is out of range (allowed: " + std::to_string(lo) + " to " +
         std::to_string(hi) + ")";
   return describe(p, text);
+}
+
+// ---- words: keyword values and the lists of allowed ones in messages ----
+
+// "a", "a or b", "a, b or c": the allowed values as error messages list them
+inline std::string alternatives(std::initializer_list<const char *> words)
+{
+  std::string s;
+  std::size_t k = 0;
+  for (const char *w : words) {
+    if (k > 0) s += (k + 1 == words.size()) ? " or " : ", ";
+    s += w;
+    ++k;
+  }
+  return s;
+}
+
+// position of `text` in `words`, -1 if it is none of them
+inline int word_index(const std::string &text, std::initializer_list<const char *> words)
+{
+  int k = 0;
+  for (const char *w : words) {
+    if (text == w) return k;
+    ++k;
+  }
+  return -1;
+}
+
+// 0, 1, 2 for the axis names x, y, z; -1 for anything else
+inline int axis_index(const std::string &text)
+{
+  return word_index(text, {"x", "y", "z"});
 }
 
 }    // namespace DSPH

@@ -1,4 +1,4 @@
-// Unit tests of dsph_parse.h (strict numbers) and of the two LAMMPS-free
+// Unit tests of dsph_parse.h (strict numbers, keyword words) and of the two LAMMPS-free
 // file readers that use it: accelerograms (dsph_accelerogram.h) and
 // materials files (dsph_material.h).  Every reader gets the same cases:
 // overflow, nan, inf, -0, underflow and an empty or missing field.
@@ -248,4 +248,33 @@ TEST(ParseMaterials, FileLevelErrors)
   expect_input_error([] { materials("a 1000 1e9 1e9\nb 1 1 1\na 1 1 1\n"); }, 4,
                      "material a is defined twice (first on line 2)");
   expect_input_error([] { materials("# nothing\n\n"); }, 0, "defines no material");
+}
+
+// the words of keyword values (dsph_args.h builds its messages from them)
+TEST(ParseWords, Alternatives)
+{
+  EXPECT_EQ(alternatives({"yes"}), "yes");
+  EXPECT_EQ(alternatives({"yes", "no"}), "yes or no");
+  EXPECT_EQ(alternatives({"acceleration", "velocity", "displacement"}),
+            "acceleration, velocity or displacement");
+  EXPECT_EQ(alternatives({"a", "b", "c", "d"}), "a, b, c or d");
+}
+
+TEST(ParseWords, WordIndex)
+{
+  EXPECT_EQ(word_index("hann", {"hann", "hamming", "rect"}), 0);
+  EXPECT_EQ(word_index("rect", {"hann", "hamming", "rect"}), 2);
+  EXPECT_EQ(word_index("Rect", {"hann", "hamming", "rect"}), -1);    // case matters
+  EXPECT_EQ(word_index("", {"hann"}), -1);
+  EXPECT_EQ(word_index("rec", {"rect"}), -1);                         // no prefixes
+}
+
+TEST(ParseWords, AxisIndex)
+{
+  EXPECT_EQ(axis_index("x"), 0);
+  EXPECT_EQ(axis_index("y"), 1);
+  EXPECT_EQ(axis_index("z"), 2);
+  EXPECT_EQ(axis_index("X"), -1);
+  EXPECT_EQ(axis_index("-x"), -1);
+  EXPECT_EQ(axis_index("xy"), -1);
 }
