@@ -53,14 +53,10 @@ constexpr int NVECTOR = 7;    // W_h, KE_water, F_d, F_h, sum M_a, moments of F_
 constexpr int NREF = 2, NOUT = 4;
 const char *const axis_names[3] = {"x", "y", "z"};
 const char *const CMD = "Fix dsph/reservoir";
-
-int axis_of(const std::string &s)
-{
-  if (s == "x") return 0;
-  if (s == "y") return 1;
-  if (s == "z") return 2;
-  return -1;
-}
+const char *const USAGE =
+    "fix ID group dsph/reservoir depth H normal -x|+x|-y|+y|-z|+z [bottom z_b] [rho_w rho] "
+    "[g g] [up x|y|z] [spacing s] [lumping strip|point] [hydrostatic yes|no] "
+    "[added_mass yes|no]";
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -70,105 +66,9 @@ FixDSPHReservoir::FixDSPHReservoir(LAMMPS *lmp, int narg, char **arg) :
     sign(0), up(-1), spacing(-1.0), spacing_given(0), lumping(Lumping::Strip),
     hydrostatic_on(1), added_mass_on(1), reported(0), ref(nullptr), out(nullptr)
 {
-  const char *usage =
-      "fix ID group dsph/reservoir depth H normal -x|+x|-y|+y|-z|+z [bottom z_b] [rho_w rho] "
-      "[g g] [up x|y|z] [spacing s] [lumping strip|point] [hydrostatic yes|no] "
-      "[added_mass yes|no]";
-  if (narg < 4) error->all(FLERR, "Illegal fix dsph/reservoir command: expected '{}'", usage);
-
-  const int dim = domain->dimension;
-  int iarg = 3;
-  auto need = [&](const char *what) {
-    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword {} needs {}", CMD, arg[iarg], what);
-  };
-  auto yesno = [&](const char *kw) -> int {
-    need("yes or no");
-    const std::string v = arg[iarg + 1];
-    if (v == "yes") return 1;
-    if (v == "no") return 0;
-    error->all(FLERR, "{}: {} must be yes or no, got '{}'", CMD, kw, v);
-    return 0;
-  };
-
-  while (iarg < narg) {
-    const std::string kw = arg[iarg];
-    if (kw == "depth") {
-      need("the water depth H_w [m]");
-      depth = DSPHArgs::number(error, FLERR, CMD, "depth", arg[iarg + 1]);
-      if (!(depth > 0.0))
-        error->all(FLERR, "{}: depth (water depth H_w) must be > 0 m, got {}", CMD, arg[iarg + 1]);
-    } else if (kw == "normal") {
-      need("one of -x, +x, -y, +y, -z, +z");
-      const std::string v = arg[iarg + 1];
-      const int a = v.size() == 2 ? axis_of(v.substr(1)) : -1;
-      if (a < 0 || (v[0] != '-' && v[0] != '+'))
-        error->all(FLERR,
-                   "{}: normal must be one of -x, +x, -y, +y, -z, +z (the outward normal of the "
-                   "face, pointing into the water), got '{}'", CMD, v);
-      axis = a;
-      sign = (v[0] == '-') ? -1 : 1;
-    } else if (kw == "bottom") {
-      need("the elevation of the reservoir bottom [m]");
-      bottom = DSPHArgs::number(error, FLERR, CMD, "bottom", arg[iarg + 1]);
-    } else if (kw == "rho_w") {
-      need("the water density [kg/m^3]");
-      rho_w = DSPHArgs::number(error, FLERR, CMD, "rho_w", arg[iarg + 1]);
-      if (!(rho_w > 0.0))
-        error->all(FLERR, "{}: rho_w (water density) must be > 0 kg/m^3, got {}", CMD, arg[iarg + 1]);
-    } else if (kw == "g") {
-      need("the gravitational acceleration [m/s^2]");
-      gravity = DSPHArgs::number(error, FLERR, CMD, "g", arg[iarg + 1]);
-      if (!(gravity >= 0.0))
-        error->all(FLERR, "{}: g must be >= 0 m/s^2, got {}", CMD, arg[iarg + 1]);
-    } else if (kw == "up") {
-      need("x, y or z");
-      up = axis_of(arg[iarg + 1]);
-      if (up < 0)
-        error->all(FLERR, "{}: up must be x, y or z (the vertical axis), got '{}'", CMD, arg[iarg + 1]);
-    } else if (kw == "spacing") {
-      need("the particle spacing of the face [m]");
-      spacing = DSPHArgs::number(error, FLERR, CMD, "spacing", arg[iarg + 1]);
-      if (!(spacing > 0.0))
-        error->all(FLERR, "{}: spacing must be > 0 m, got {}", CMD, arg[iarg + 1]);
-      spacing_given = 1;
-    } else if (kw == "lumping") {
-      need("strip or point");
-      const std::string v = arg[iarg + 1];
-      if (v == "strip")
-        lumping = Lumping::Strip;
-      else if (v == "point")
-        lumping = Lumping::Point;
-      else
-        error->all(FLERR, "{}: lumping must be strip or point, got '{}'", CMD, v);
-    } else if (kw == "hydrostatic") {
-      hydrostatic_on = yesno("hydrostatic");
-    } else if (kw == "added_mass") {
-      added_mass_on = yesno("added_mass");
-    } else
-      error->all(FLERR,
-                 "{}: unknown keyword '{}' (allowed: depth, normal, bottom, rho_w, g, up, "
-                 "spacing, lumping, hydrostatic, added_mass); usage: {}", CMD, kw, usage);
-    iarg += 2;
-  }
-
-  if (depth < 0.0) error->all(FLERR, "{}: keyword depth (water depth H_w [m]) is required; usage: {}", CMD, usage);
-  if (axis < 0) error->all(FLERR, "{}: keyword normal (outward normal of the face) is required; usage: {}", CMD, usage);
-  if (up < 0) up = (dim == 2) ? 1 : 2;
-  if (dim == 2 && up == 2)
-    error->all(FLERR, "{}: up z is not allowed in a 2d simulation (allowed: x, y)", CMD);
-  if (dim == 2 && axis == 2)
-    error->all(FLERR, "{}: normal {}z is not allowed in a 2d simulation (allowed: -x, +x, -y, +y)",
-               CMD, sign < 0 ? "-" : "+");
-  if (axis == up)
-    error->all(FLERR,
-               "{}: normal {}{} is along the vertical axis up {}: the face must be vertical "
-               "(normal perpendicular to up)", CMD, sign < 0 ? "-" : "+", axis_names[axis],
-               axis_names[up]);
-  if (strcmp(update->unit_style, "si") != 0)
-    error->all(FLERR, "{}: requires units si (depth, rho_w and g are in SI), got units {}", CMD,
-               update->unit_style);
-  if (!hydrostatic_on && !added_mass_on && comm->me == 0)
-    error->warning(FLERR, "{} {}: hydrostatic no and added_mass no: the fix does nothing", CMD, id);
+  if (narg < 4) error->all(FLERR, "Illegal fix dsph/reservoir command: expected '{}'", USAGE);
+  for (int iarg = 3; iarg < narg; iarg += 2) parse_keyword(narg, arg, iarg);
+  check_model();
 
   scalar_flag = 1;
   vector_flag = 1;
@@ -186,6 +86,94 @@ FixDSPHReservoir::FixDSPHReservoir(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nlocal; ++i) reference(i);
+}
+
+/* ----------------------------------------------------------------------
+   keyword arg[iarg] and its value
+------------------------------------------------------------------------- */
+
+void FixDSPHReservoir::parse_keyword(int narg, char **arg, int iarg)
+{
+  const std::string kw = arg[iarg];
+  if (kw == "depth") {
+    depth = DSPHArgs::keyword_number(error, FLERR, CMD, narg, arg, iarg,
+                                     "the water depth H_w [m]");
+    if (!(depth > 0.0))
+      error->all(FLERR, "{}: depth (water depth H_w) must be > 0 m, got {}", CMD, arg[iarg + 1]);
+  } else if (kw == "normal") {
+    DSPHArgs::need(error, FLERR, CMD, narg, arg, iarg, 1, "one of -x, +x, -y, +y, -z, +z");
+    const std::string v = arg[iarg + 1];
+    const int a = v.size() == 2 ? DSPH::axis_index(v.substr(1)) : -1;
+    if (a < 0 || (v[0] != '-' && v[0] != '+'))
+      error->all(FLERR,
+                 "{}: normal must be one of -x, +x, -y, +y, -z, +z (the outward normal of the "
+                 "face, pointing into the water), got '{}'", CMD, v);
+    axis = a;
+    sign = (v[0] == '-') ? -1 : 1;
+  } else if (kw == "bottom") {
+    bottom = DSPHArgs::keyword_number(error, FLERR, CMD, narg, arg, iarg,
+                                      "the elevation of the reservoir bottom [m]");
+  } else if (kw == "rho_w") {
+    rho_w = DSPHArgs::keyword_number(error, FLERR, CMD, narg, arg, iarg,
+                                     "the water density [kg/m^3]");
+    if (!(rho_w > 0.0))
+      error->all(FLERR, "{}: rho_w (water density) must be > 0 kg/m^3, got {}", CMD, arg[iarg + 1]);
+  } else if (kw == "g") {
+    gravity = DSPHArgs::keyword_number(error, FLERR, CMD, narg, arg, iarg,
+                                       "the gravitational acceleration [m/s^2]");
+    if (!(gravity >= 0.0))
+      error->all(FLERR, "{}: g must be >= 0 m/s^2, got {}", CMD, arg[iarg + 1]);
+  } else if (kw == "up") {
+    DSPHArgs::need(error, FLERR, CMD, narg, arg, iarg, 1, "x, y or z");
+    up = DSPH::axis_index(arg[iarg + 1]);
+    if (up < 0)
+      error->all(FLERR, "{}: up must be x, y or z (the vertical axis), got '{}'", CMD,
+                 arg[iarg + 1]);
+  } else if (kw == "spacing") {
+    spacing = DSPHArgs::keyword_number(error, FLERR, CMD, narg, arg, iarg,
+                                       "the particle spacing of the face [m]");
+    if (!(spacing > 0.0))
+      error->all(FLERR, "{}: spacing must be > 0 m, got {}", CMD, arg[iarg + 1]);
+    spacing_given = 1;
+  } else if (kw == "lumping") {
+    const int k = DSPHArgs::keyword_choice(error, FLERR, CMD, narg, arg, iarg, {"strip", "point"});
+    lumping = (k == 0) ? Lumping::Strip : Lumping::Point;
+  } else if (kw == "hydrostatic") {
+    hydrostatic_on = DSPHArgs::keyword_yes_no(error, FLERR, CMD, narg, arg, iarg) ? 1 : 0;
+  } else if (kw == "added_mass") {
+    added_mass_on = DSPHArgs::keyword_yes_no(error, FLERR, CMD, narg, arg, iarg) ? 1 : 0;
+  } else
+    error->all(FLERR,
+               "{}: unknown keyword '{}' (allowed: depth, normal, bottom, rho_w, g, up, "
+               "spacing, lumping, hydrostatic, added_mass); usage: {}", CMD, kw, USAGE);
+}
+
+// what the keywords must give together
+void FixDSPHReservoir::check_model()
+{
+  const int dim = domain->dimension;
+  if (depth < 0.0)
+    error->all(FLERR, "{}: keyword depth (water depth H_w [m]) is required; usage: {}", CMD,
+               USAGE);
+  if (axis < 0)
+    error->all(FLERR, "{}: keyword normal (outward normal of the face) is required; usage: {}",
+               CMD, USAGE);
+  if (up < 0) up = (dim == 2) ? 1 : 2;
+  if (dim == 2 && up == 2)
+    error->all(FLERR, "{}: up z is not allowed in a 2d simulation (allowed: x, y)", CMD);
+  if (dim == 2 && axis == 2)
+    error->all(FLERR, "{}: normal {}z is not allowed in a 2d simulation (allowed: -x, +x, -y, +y)",
+               CMD, sign < 0 ? "-" : "+");
+  if (axis == up)
+    error->all(FLERR,
+               "{}: normal {}{} is along the vertical axis up {}: the face must be vertical "
+               "(normal perpendicular to up)", CMD, sign < 0 ? "-" : "+", axis_names[axis],
+               axis_names[up]);
+  if (strcmp(update->unit_style, "si") != 0)
+    error->all(FLERR, "{}: requires units si (depth, rho_w and g are in SI), got units {}", CMD,
+               update->unit_style);
+  if (!hydrostatic_on && !added_mass_on && comm->me == 0)
+    error->warning(FLERR, "{} {}: hydrostatic no and added_mass no: the fix does nothing", CMD, id);
 }
 
 FixDSPHReservoir::~FixDSPHReservoir()
@@ -286,7 +274,14 @@ void FixDSPHReservoir::init()
 
   if (reported) return;
   reported = 1;
-  // what the face carries, in numbers, against the closed forms
+  report();
+}
+
+// what the face carries, in numbers, against the closed forms
+void FixDSPHReservoir::report()
+{
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
   double loc[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;

@@ -62,6 +62,9 @@ class FixDSPHReservoir : public Fix {
   // F_d of the last force evaluation}
   double **ref, **out;
 
+  void parse_keyword(int narg, char **arg, int iarg);
+  void check_model();
+  void report();
   double strip_width() const;
   double height(int i) const;
   double added_mass(int i) const;
