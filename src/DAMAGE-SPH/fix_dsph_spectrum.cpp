@@ -50,6 +50,11 @@ const double UNIFORM_TOL = 1.0e-6;
 // peaks weaker than this fraction of the strongest one are not listed
 const double PEAK_FLOOR = 1.0e-10;
 
+const char *const CMD = "Fix dsph/spectrum";
+const char *const USAGE = "fix ID group dsph/spectrum N file value1 [value2 ...] "
+                          "[window hann|hamming|rect] [detrend none|mean|linear] [npeaks K] "
+                          "[append yes|no]";
+
 bool is_value_arg(const char *a)
 {
   return strncmp(a, "c_", 2) == 0 || strncmp(a, "f_", 2) == 0 || strncmp(a, "v_", 2) == 0;
@@ -62,25 +67,13 @@ FixDSPHSpectrum::FixDSPHSpectrum(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), window(WIN_HANN), detrend(TREND_MEAN), npeaks(5), append(1),
     first_step(-1), last_step(-1), time_offset(0.0), anchor_step(-1)
 {
-  const char *usage = "fix ID group dsph/spectrum N file value1 [value2 ...] [window hann|hamming|rect] "
-                      "[detrend none|mean|linear] [npeaks K] [append yes|no]";
-  if (narg < 6) error->all(FLERR, "Illegal fix dsph/spectrum command: expected {}", usage);
+  if (narg < 6) error->all(FLERR, "Illegal fix dsph/spectrum command: expected {}", USAGE);
 
-  nevery = DSPHArgs::integer(error, FLERR, "Fix dsph/spectrum", "N", arg[3]);
+  nevery = DSPHArgs::integer(error, FLERR, CMD, "N", arg[3]);
   if (nevery <= 0)
     error->all(FLERR, "Fix dsph/spectrum: sampling interval N must be > 0 steps, got {}", arg[3]);
   filename = arg[4];
-  // a forgotten file name shows as a value in its place (a file may still
-  // be called c_something if no compute of that name exists)
-  {
-    ArgInfo argi(arg[4], ArgInfo::COMPUTE | ArgInfo::FIX | ArgInfo::VARIABLE);
-    const std::string name = (argi.get_type() > 0) ? argi.get_name() : "";
-    if ((argi.get_type() == ArgInfo::COMPUTE && DSPHCompat::find_compute_by_id(modify, name)) ||
-        (argi.get_type() == ArgInfo::FIX && DSPHCompat::find_fix_by_id(modify, name)) ||
-        (argi.get_type() == ArgInfo::VARIABLE && input->variable->find(name.c_str()) >= 0))
-      error->all(FLERR, "Fix dsph/spectrum: argument 5 must be the output file name, got value "
-                 "'{}' (usage: {})", arg[4], usage);
-  }
+  check_file_name(arg[4]);
 
   int nvalues = 0;
   int iarg = 5;
@@ -91,52 +84,64 @@ FixDSPHSpectrum::FixDSPHSpectrum(LAMMPS *lmp, int narg, char **arg) :
   if (nvalues == 0)
     error->all(FLERR, "Fix dsph/spectrum: no values to sample (c_ID, c_ID[I], f_ID, f_ID[I], "
                "v_name, v_name[I]); got '{}'", arg[5]);
+  for (; iarg < narg; iarg += 2) parse_keyword(narg, arg, iarg);
+  add_values(nvalues, &arg[5]);
+  resolve_values(false);
 
-  while (iarg < narg) {
-    const std::string kw = arg[iarg];
-    if (is_value_arg(arg[iarg]))
-      error->all(FLERR, "Fix dsph/spectrum: value '{}' after the keywords; list all values "
-                 "before window/detrend/npeaks/append", kw);
-    if (iarg + 2 > narg) error->all(FLERR, "Fix dsph/spectrum: keyword {} needs a value", kw);
-    const std::string val = arg[iarg + 1];
-    if (kw == "window") {
-      if (val == "hann")
-        window = WIN_HANN;
-      else if (val == "hamming")
-        window = WIN_HAMMING;
-      else if (val == "rect" || val == "rectangular")
-        window = WIN_RECT;
-      else
-        error->all(FLERR, "Fix dsph/spectrum: window must be hann, hamming or rect, got '{}'", val);
-    } else if (kw == "detrend") {
-      if (val == "none")
-        detrend = TREND_NONE;
-      else if (val == "mean")
-        detrend = TREND_MEAN;
-      else if (val == "linear")
-        detrend = TREND_LINEAR;
-      else
-        error->all(FLERR, "Fix dsph/spectrum: detrend must be none, mean or linear, got '{}'", val);
-    } else if (kw == "npeaks") {
-      npeaks = DSPHArgs::integer(error, FLERR, "Fix dsph/spectrum", "npeaks", arg[iarg + 1]);
-      if (npeaks < 1 || npeaks > 1000)
-        error->all(FLERR, "Fix dsph/spectrum: npeaks must be between 1 and 1000, got {}", npeaks);
-    } else if (kw == "append") {
-      if (val == "yes")
-        append = 1;
-      else if (val == "no")
-        append = 0;
-      else
-        error->all(FLERR, "Fix dsph/spectrum: append must be yes or no, got '{}'", val);
-    } else
-      error->all(FLERR, "Fix dsph/spectrum: unknown keyword '{}' (allowed: window, detrend, "
-                 "npeaks, append)", kw);
-    iarg += 2;
-  }
+  samples.resize(values.size());
+  vector_flag = 1;
+  size_vector = 2 * npeaks * static_cast<int>(values.size()) + 2;
+  extvector = 0;
+  global_freq = 1;    // the vector changes only at the end of a run
+  results.assign(size_vector, 0.0);
+  restart_global = 1;    // the record, so that append yes continues over a restart
+}
 
-  // c_ID[*] and f_ID[*] expand to all elements of a global vector
+// a forgotten file name shows as a value in its place (a file may still
+// be called c_something if no compute of that name exists)
+void FixDSPHSpectrum::check_file_name(const char *name)
+{
+  ArgInfo argi(name, ArgInfo::COMPUTE | ArgInfo::FIX | ArgInfo::VARIABLE);
+  const std::string id_or_name = (argi.get_type() > 0) ? argi.get_name() : "";
+  if ((argi.get_type() == ArgInfo::COMPUTE && DSPHCompat::find_compute_by_id(modify, id_or_name)) ||
+      (argi.get_type() == ArgInfo::FIX && DSPHCompat::find_fix_by_id(modify, id_or_name)) ||
+      (argi.get_type() == ArgInfo::VARIABLE && input->variable->find(id_or_name.c_str()) >= 0))
+    error->all(FLERR, "Fix dsph/spectrum: argument 5 must be the output file name, got value "
+               "'{}' (usage: {})", name, USAGE);
+}
+
+// keyword arg[iarg] and its value
+void FixDSPHSpectrum::parse_keyword(int narg, char **arg, int iarg)
+{
+  const std::string kw = arg[iarg];
+  if (is_value_arg(arg[iarg]))
+    error->all(FLERR, "Fix dsph/spectrum: value '{}' after the keywords; list all values "
+               "before window/detrend/npeaks/append", kw);
+  DSPHArgs::need(error, FLERR, CMD, narg, arg, iarg, 1, "a value");
+  const std::string val = arg[iarg + 1];
+  if (kw == "window") {
+    // rectangular is the long name of rect
+    window = DSPHArgs::choice(error, FLERR, CMD, kw, val == "rectangular" ? "rect" : val.c_str(),
+                              {"hann", "hamming", "rect"});
+  } else if (kw == "detrend") {
+    detrend = DSPHArgs::choice(error, FLERR, CMD, kw, val.c_str(), {"none", "mean", "linear"});
+  } else if (kw == "npeaks") {
+    npeaks = DSPHArgs::integer(error, FLERR, CMD, "npeaks", arg[iarg + 1]);
+    if (npeaks < 1 || npeaks > 1000)
+      error->all(FLERR, "Fix dsph/spectrum: npeaks must be between 1 and 1000, got {}", npeaks);
+  } else if (kw == "append") {
+    append = DSPHArgs::yes_no(error, FLERR, CMD, kw, val.c_str()) ? 1 : 0;
+  } else
+    error->all(FLERR, "Fix dsph/spectrum: unknown keyword '{}' (allowed: window, detrend, "
+               "npeaks, append)", kw);
+}
+
+// the values as given; c_ID[*] and f_ID[*] expand to all elements of a
+// global vector
+void FixDSPHSpectrum::add_values(int nvalues, char **arg)
+{
   char **earg = nullptr;
-  const int nexpanded = utils::expand_args(FLERR, nvalues, &arg[5], 0, earg, lmp);
+  const int nexpanded = utils::expand_args(FLERR, nvalues, arg, 0, earg, lmp);
   for (int i = 0; i < nexpanded; ++i) {
     ArgInfo argi(earg[i], ArgInfo::COMPUTE | ArgInfo::FIX | ArgInfo::VARIABLE);
     if (argi.get_type() == ArgInfo::NONE || argi.get_type() == ArgInfo::UNKNOWN ||
@@ -151,19 +156,10 @@ FixDSPHSpectrum::FixDSPHSpectrum(LAMMPS *lmp, int narg, char **arg) :
     v.index = -1;
     values.push_back(v);
   }
-  if (earg != &arg[5]) {
+  if (earg != arg) {
     for (int i = 0; i < nexpanded; ++i) delete[] earg[i];
     memory->sfree(earg);
   }
-  resolve_values(false);
-
-  samples.resize(values.size());
-  vector_flag = 1;
-  size_vector = 2 * npeaks * static_cast<int>(values.size()) + 2;
-  extvector = 0;
-  global_freq = 1;    // the vector changes only at the end of a run
-  results.assign(size_vector, 0.0);
-  restart_global = 1;    // the record, so that append yes continues over a restart
 }
 
 /* ----------------------------------------------------------------------
@@ -345,10 +341,21 @@ void FixDSPHSpectrum::post_run()
   analyse();
 }
 
+// the spectra of the record and their peaks (rank 0)
+struct FixDSPHSpectrum::Analysis {
+  double dt_mean = 0.0;    // mean sampling interval, the step of the spectra's time grid
+  double spread = 0.0;     // largest deviation of an interval from dt_mean
+  bool uniform = true;
+  std::vector<DSPH::PowerSpectrum> spectra;
+  std::vector<std::vector<DSPH::SpectralPeak>> peaks;
+  std::vector<bool> ok;    // the value has a spectrum
+  std::size_t nfreq = 0;
+  double df = 0.0;
+};
+
 void FixDSPHSpectrum::analyse()
 {
   const std::size_t n = times.size();
-  const std::size_t nv = values.size();
   if (n < static_cast<std::size_t>(MIN_SAMPLES)) {
     if (comm->me == 0)
       error->warning(FLERR, "Fix dsph/spectrum {}: only {} samples collected (at least {} "
@@ -357,116 +364,144 @@ void FixDSPHSpectrum::analyse()
     results.assign(size_vector, 0.0);
     return;
   }
-
   if (comm->me == 0) {
-    const double span = times.back() - times.front();
-    const double dt_mean = span / static_cast<double>(n - 1);
-    double spread = 0.0;
-    for (std::size_t i = 1; i < n; ++i)
-      spread = std::max(spread, std::fabs((times[i] - times[i - 1]) - dt_mean));
-    const bool uniform = spread <= UNIFORM_TOL * dt_mean;
-
-    const DSPH::Window win = window == WIN_HANN ? DSPH::Window::Hann
-        : window == WIN_HAMMING                 ? DSPH::Window::Hamming
-                                                : DSPH::Window::Rectangular;
-    const DSPH::Detrend trend = detrend == TREND_NONE ? DSPH::Detrend::None
-        : detrend == TREND_MEAN                       ? DSPH::Detrend::Mean
-                                                      : DSPH::Detrend::Linear;
-    // a windowed peak is two bins wide on each side: do not list it twice
-    const std::size_t separation = (window == WIN_RECT) ? 1 : 2;
-
-    std::vector<DSPH::PowerSpectrum> spectra(nv);
-    std::vector<std::vector<DSPH::SpectralPeak>> peaks(nv);
-    std::vector<bool> ok(nv, false);
-    std::size_t nfreq = 0;
-    double df = 0.0;
-    for (std::size_t j = 0; j < nv; ++j) {
-      try {
-        const std::vector<double> y =
-            uniform ? samples[j] : DSPH::resample_uniform(times, samples[j], dt_mean);
-        spectra[j] = DSPH::power_spectral_density(y, dt_mean, win, trend);
-        peaks[j] = DSPH::find_peaks(spectra[j].freq, spectra[j].psd, npeaks, separation);
-        // round-off ripple of an exact sine is no peak
-        while (!peaks[j].empty() && !(peaks[j].back().power > PEAK_FLOOR * peaks[j][0].power))
-          peaks[j].pop_back();
-        ok[j] = true;
-        nfreq = spectra[j].freq.size();
-        df = spectra[j].df;
-      } catch (std::exception &e) {
-        error->warning(FLERR, "Fix dsph/spectrum {}: no spectrum of {}: {}; its column is "
-                       "written as nan", id, values[j].label, e.what());
-      }
-    }
-    if (nfreq == 0) {
-      // every value failed: the frequency grid still follows from the record
-      const std::size_t ngrid = uniform ? n : static_cast<std::size_t>(std::floor(span / dt_mean + 1e-9)) + 1;
-      nfreq = ngrid / 2 + 1;
-      df = 1.0 / (static_cast<double>(ngrid) * dt_mean);
-    }
-
-    const bool si = strcmp(update->unit_style, "si") == 0;
-    const std::string funit = si ? "Hz" : "1/time";
-
-    FILE *fp = fopen(filename.c_str(), "w");
-    if (!fp)
-      error->one(FLERR, "Fix dsph/spectrum {}: cannot open output file {}: {}", id, filename,
-                 utils::getsyserror());
-    fmt::print(fp, "# DAMAGE-SPH fix dsph/spectrum {}: one-sided power spectral density "
-               "(periodogram)\n", id);
-    fmt::print(fp, "# {} samples every {} steps, steps {} to {}, time {:.10g} to {:.10g}\n", n,
-               nevery, first_step, last_step, times.front(), times.back());
-    if (uniform)
-      fmt::print(fp, "# sampling interval {:.10g} (uniform)\n", dt_mean);
-    else
-      fmt::print(fp, "# sampling intervals varied by up to {:.3g}: resampled linearly onto a "
-                 "uniform grid with the mean interval {:.10g}\n", spread, dt_mean);
-    fmt::print(fp, "# window {}, detrend {}, frequency step {:.10g} {}\n", window_names[window],
-               detrend_names[detrend], df, funit);
-    fmt::print(fp, "# units {}: columns frequency [{}], then the PSD of each value [value^2/{}]\n",
-               update->unit_style, funit, si ? "Hz" : "(1/time)");
-    fmt::print(fp, "# freq");
-    for (std::size_t j = 0; j < nv; ++j) fmt::print(fp, " {}", values[j].label);
-    fmt::print(fp, "\n");
-    for (std::size_t k = 0; k < nfreq; ++k) {
-      fmt::print(fp, "{:.10g}", static_cast<double>(k) * df);
-      for (std::size_t j = 0; j < nv; ++j) {
-        if (ok[j] && k < spectra[j].psd.size())
-          fmt::print(fp, " {:.10g}", spectra[j].psd[k]);
-        else
-          fmt::print(fp, " nan");
-      }
-      fmt::print(fp, "\n");
-    }
-    const bool write_failed = ferror(fp) != 0;
-    fclose(fp);
-    if (write_failed)
-      error->one(FLERR, "Fix dsph/spectrum {}: error writing output file {}", id, filename);
-
-    std::string msg = fmt::format(
-        "Fix dsph/spectrum {}: {} samples, time {:.6g} to {:.6g}{}, df = {:.6g} {}, window {}, "
-        "detrend {}: written to {}\n",
-        id, n, times.front(), times.back(),
-        uniform ? "" : fmt::format(" (varying intervals, resampled to a step of {:.6g})", dt_mean),
-        df, funit, window_names[window], detrend_names[detrend], filename);
-    results.assign(size_vector, 0.0);
-    for (std::size_t j = 0; j < nv; ++j) {
-      if (!ok[j]) {
-        msg += fmt::format("  {}: no spectrum\n", values[j].label);
-        continue;
-      }
-      if (peaks[j].empty()) msg += fmt::format("  {}: no peaks\n", values[j].label);
-      for (std::size_t p = 0; p < peaks[j].size(); ++p) {
-        msg += fmt::format("  {} peak {}: frequency {:.6g} {}  PSD {:.6g}\n", values[j].label,
-                           p + 1, peaks[j][p].frequency, funit, peaks[j][p].power);
-        results[2 * (j * npeaks + p)] = peaks[j][p].frequency;
-        results[2 * (j * npeaks + p) + 1] = peaks[j][p].power;
-      }
-    }
-    results[size_vector - 2] = static_cast<double>(n);
-    results[size_vector - 1] = df;
-    utils::logmesg(lmp, msg);
+    const Analysis an = spectra_of_record();
+    write_spectra(an);
+    report_peaks(an);
   }
   MPI_Bcast(results.data(), size_vector, MPI_DOUBLE, 0, world);
+}
+
+FixDSPHSpectrum::Analysis FixDSPHSpectrum::spectra_of_record()
+{
+  const std::size_t n = times.size();
+  const std::size_t nv = values.size();
+  Analysis an;
+  const double span = times.back() - times.front();
+  an.dt_mean = span / static_cast<double>(n - 1);
+  for (std::size_t i = 1; i < n; ++i)
+    an.spread = std::max(an.spread, std::fabs((times[i] - times[i - 1]) - an.dt_mean));
+  an.uniform = an.spread <= UNIFORM_TOL * an.dt_mean;
+
+  const DSPH::Window win = window == WIN_HANN ? DSPH::Window::Hann
+      : window == WIN_HAMMING                 ? DSPH::Window::Hamming
+                                              : DSPH::Window::Rectangular;
+  const DSPH::Detrend trend = detrend == TREND_NONE ? DSPH::Detrend::None
+      : detrend == TREND_MEAN                       ? DSPH::Detrend::Mean
+                                                    : DSPH::Detrend::Linear;
+  // a windowed peak is two bins wide on each side: do not list it twice
+  const std::size_t separation = (window == WIN_RECT) ? 1 : 2;
+
+  an.spectra.resize(nv);
+  an.peaks.resize(nv);
+  an.ok.assign(nv, false);
+  for (std::size_t j = 0; j < nv; ++j) {
+    try {
+      const std::vector<double> y =
+          an.uniform ? samples[j] : DSPH::resample_uniform(times, samples[j], an.dt_mean);
+      an.spectra[j] = DSPH::power_spectral_density(y, an.dt_mean, win, trend);
+      std::vector<DSPH::SpectralPeak> &peaks = an.peaks[j];
+      peaks = DSPH::find_peaks(an.spectra[j].freq, an.spectra[j].psd, npeaks, separation);
+      // round-off ripple of an exact sine is no peak
+      while (!peaks.empty() && !(peaks.back().power > PEAK_FLOOR * peaks[0].power))
+        peaks.pop_back();
+      an.ok[j] = true;
+      an.nfreq = an.spectra[j].freq.size();
+      an.df = an.spectra[j].df;
+    } catch (std::exception &e) {
+      error->warning(FLERR, "Fix dsph/spectrum {}: no spectrum of {}: {}; its column is "
+                     "written as nan", id, values[j].label, e.what());
+    }
+  }
+  if (an.nfreq == 0) {
+    // every value failed: the frequency grid still follows from the record
+    const std::size_t ngrid =
+        an.uniform ? n : static_cast<std::size_t>(std::floor(span / an.dt_mean + 1e-9)) + 1;
+    an.nfreq = ngrid / 2 + 1;
+    an.df = 1.0 / (static_cast<double>(ngrid) * an.dt_mean);
+  }
+  return an;
+}
+
+// the unit of frequency: Hz in units si, 1/time otherwise
+std::string FixDSPHSpectrum::frequency_unit() const
+{
+  return strcmp(update->unit_style, "si") == 0 ? "Hz" : "1/time";
+}
+
+void FixDSPHSpectrum::write_spectra(const Analysis &an)
+{
+  const std::size_t n = times.size();
+  const std::size_t nv = values.size();
+  const bool si = strcmp(update->unit_style, "si") == 0;
+  const std::string funit = frequency_unit();
+
+  FILE *fp = fopen(filename.c_str(), "w");
+  if (!fp)
+    error->one(FLERR, "Fix dsph/spectrum {}: cannot open output file {}: {}", id, filename,
+               utils::getsyserror());
+  fmt::print(fp, "# DAMAGE-SPH fix dsph/spectrum {}: one-sided power spectral density "
+             "(periodogram)\n", id);
+  fmt::print(fp, "# {} samples every {} steps, steps {} to {}, time {:.10g} to {:.10g}\n", n,
+             nevery, first_step, last_step, times.front(), times.back());
+  if (an.uniform)
+    fmt::print(fp, "# sampling interval {:.10g} (uniform)\n", an.dt_mean);
+  else
+    fmt::print(fp, "# sampling intervals varied by up to {:.3g}: resampled linearly onto a "
+               "uniform grid with the mean interval {:.10g}\n", an.spread, an.dt_mean);
+  fmt::print(fp, "# window {}, detrend {}, frequency step {:.10g} {}\n", window_names[window],
+             detrend_names[detrend], an.df, funit);
+  fmt::print(fp, "# units {}: columns frequency [{}], then the PSD of each value [value^2/{}]\n",
+             update->unit_style, funit, si ? "Hz" : "(1/time)");
+  fmt::print(fp, "# freq");
+  for (std::size_t j = 0; j < nv; ++j) fmt::print(fp, " {}", values[j].label);
+  fmt::print(fp, "\n");
+  for (std::size_t k = 0; k < an.nfreq; ++k) {
+    fmt::print(fp, "{:.10g}", static_cast<double>(k) * an.df);
+    for (std::size_t j = 0; j < nv; ++j) {
+      if (an.ok[j] && k < an.spectra[j].psd.size())
+        fmt::print(fp, " {:.10g}", an.spectra[j].psd[k]);
+      else
+        fmt::print(fp, " nan");
+    }
+    fmt::print(fp, "\n");
+  }
+  const bool write_failed = ferror(fp) != 0;
+  fclose(fp);
+  if (write_failed)
+    error->one(FLERR, "Fix dsph/spectrum {}: error writing output file {}", id, filename);
+}
+
+// the peaks into the log and the global vector
+void FixDSPHSpectrum::report_peaks(const Analysis &an)
+{
+  const std::size_t n = times.size();
+  const std::string funit = frequency_unit();
+  std::string msg = fmt::format(
+      "Fix dsph/spectrum {}: {} samples, time {:.6g} to {:.6g}{}, df = {:.6g} {}, window {}, "
+      "detrend {}: written to {}\n",
+      id, n, times.front(), times.back(),
+      an.uniform ? ""
+                 : fmt::format(" (varying intervals, resampled to a step of {:.6g})", an.dt_mean),
+      an.df, funit, window_names[window], detrend_names[detrend], filename);
+  results.assign(size_vector, 0.0);
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    if (!an.ok[j]) {
+      msg += fmt::format("  {}: no spectrum\n", values[j].label);
+      continue;
+    }
+    const std::vector<DSPH::SpectralPeak> &peaks = an.peaks[j];
+    if (peaks.empty()) msg += fmt::format("  {}: no peaks\n", values[j].label);
+    for (std::size_t p = 0; p < peaks.size(); ++p) {
+      msg += fmt::format("  {} peak {}: frequency {:.6g} {}  PSD {:.6g}\n", values[j].label,
+                         p + 1, peaks[p].frequency, funit, peaks[p].power);
+      results[2 * (j * npeaks + p)] = peaks[p].frequency;
+      results[2 * (j * npeaks + p) + 1] = peaks[p].power;
+    }
+  }
+  results[size_vector - 2] = static_cast<double>(n);
+  results[size_vector - 1] = an.df;
+  utils::logmesg(lmp, msg);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -60,12 +60,21 @@ class FixDSPHSpectrum : public Fix {
   double time_offset;
   bigint anchor_step;
 
+  struct Analysis;
+
+  void check_file_name(const char *name);
+  void parse_keyword(int narg, char **arg, int iarg);
+  void add_values(int nvalues, char **arg);
   void resolve_values(bool at_init);
   double current_time() const;
   double lammps_time() const;
   void sample();
   void clear_record();
   void analyse();
+  Analysis spectra_of_record();
+  std::string frequency_unit() const;
+  void write_spectra(const Analysis &an);
+  void report_peaks(const Analysis &an);
 };
 
 }    // namespace LAMMPS_NS
