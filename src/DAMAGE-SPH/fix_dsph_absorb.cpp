@@ -76,25 +76,24 @@ FixDSPHAbsorb::FixDSPHAbsorb(LAMMPS *lmp, int narg, char **arg) :
     const std::string kw = arg[iarg];
     if (kw == "normal") {
       if (have_normal) error->all(FLERR, "{}: keyword normal given twice", CMD);
-      if (iarg + 4 > narg)
-        error->all(FLERR, "{}: keyword normal needs three numbers nx ny nz (the outward normal "
-                   "of the boundary), got {}", CMD, narg - iarg - 1);
+      DSPHArgs::need(error, FLERR, CMD, narg, arg, iarg, 3,
+                     fmt::format("three numbers nx ny nz (the outward normal of the boundary), "
+                                 "got {}", narg - iarg - 1));
       static const char *const names[3] = {"normal nx", "normal ny", "normal nz"};
       for (int k = 0; k < 3; ++k)
         normal[k] = DSPHArgs::number(error, FLERR, CMD, names[k], arg[iarg + 1 + k]);
       have_normal = true;
       iarg += 4;
     } else if (kw == "ref") {
-      if (iarg + 2 > narg)
-        error->all(FLERR, "{}: keyword ref needs the ID of a fix dsph/ground (or none)", CMD);
+      DSPHArgs::need(error, FLERR, CMD, narg, arg, iarg, 1,
+                     "the ID of a fix dsph/ground (or none)");
       ref_id = arg[iarg + 1];
       if (ref_id == "none") ref_id.clear();
       iarg += 2;
     } else if (kw == "area") {
       if (have_area) error->all(FLERR, "{}: keyword area given twice", CMD);
-      if (iarg + 2 > narg)
-        error->all(FLERR, "{}: keyword area needs a value (boundary area per particle, m^2)", CMD);
-      area = DSPHArgs::number(error, FLERR, CMD, "area", arg[iarg + 1]);
+      area = DSPHArgs::keyword_number(error, FLERR, CMD, narg, arg, iarg,
+                                      "a value (boundary area per particle, m^2)");
       if (!(area > 0.0))
         error->all(FLERR, "{}: argument area: must be > 0 (boundary area per particle, m^2), got {}",
                    CMD, arg[iarg + 1]);
@@ -183,7 +182,15 @@ void FixDSPHAbsorb::init()
     cs_type[t] = std::sqrt(mat.G / mat.rho0);
   }
 
-  // the group: dsph/solid particles, none of them with prescribed motion
+  check_group();
+  const double dx = pair->particle_spacing();
+  area_used = (area > 0.0) ? area : (domain->dimension == 2 ? dx * 1.0 : dx * dx);
+  report();
+}
+
+// the group: dsph/solid particles, none of them with prescribed motion
+void FixDSPHAbsorb::check_group()
+{
   std::vector<Fix *> grounds;
   for (Fix *fix : DSPHCompat::fix_list(modify))
     if (strcmp(fix->style, "dsph/ground") == 0) grounds.push_back(fix);
@@ -218,10 +225,12 @@ void FixDSPHAbsorb::init()
                "particles (use ref {} to take the ground velocity as reference)",
                CMD, id, all[1], group->names[igroup], grounds[g]->id, grounds[g]->id);
   }
+}
 
-  const double dx = pair->particle_spacing();
-  area_used = (area > 0.0) ? area : (domain->dimension == 2 ? dx * 1.0 : dx * dx);
-
+// a warning for an empty group; the first time also the boundary in numbers for the log
+void FixDSPHAbsorb::report()
+{
+  const int ntypes = atom->ntypes;
   const bigint n = group->count(igroup);
   if (n == 0 && comm->me == 0)
     error->warning(FLERR, "{} {}: group {} has no atoms, the fix does nothing", CMD, id,

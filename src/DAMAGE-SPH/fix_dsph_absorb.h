@@ -69,6 +69,8 @@ class FixDSPHAbsorb : public Fix {
   double sums_local[2];
   double ftotal[3];       // total boundary force of the last post_force (all ranks)
 
+  void check_group();
+  void report();
   void current_vref(double *v);
   void store_start_velocity();
 };
