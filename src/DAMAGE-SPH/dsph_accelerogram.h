@@ -163,6 +163,14 @@ namespace accelerogram_detail {
 
 }    // namespace accelerogram_detail
 
+// the format a path's extension implies: .at2 (any case) is PEER, anything
+// else columns
+inline bool is_at2_path(const std::string &path)
+{
+  if (path.size() < 4) return false;
+  return accelerogram_detail::to_upper(path.substr(path.size() - 4)) == ".AT2";
+}
+
 // Reads a PEER .AT2 record.  Samples are at t_i = i*DT, i = 0..NPTS-1 (the
 // PEER convention: the first sample is at t = 0), in g: units_to_si is set to
 // STANDARD_GRAVITY.  The number of values must equal NPTS exactly, since a

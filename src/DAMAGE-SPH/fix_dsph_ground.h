@@ -22,11 +22,10 @@ FixStyle(dsph/ground,FixDSPHGround);
 
 #include "dsph_state.h"
 
-#include "dsph_accelerogram.h"
-
-#include <string>
-
 namespace LAMMPS_NS {
+namespace DSPHGround {
+  class Motion;
+}
 
 class FixDSPHGround : public Fix {
  public:
@@ -65,25 +64,8 @@ class FixDSPHGround : public Fix {
   void ground_state(double t, double *a, double *v, double *u) const;
 
  private:
-  enum Style { SINE, FILE_RECORD };
-  enum Amplitude { ACCELERATION, VELOCITY, DISPLACEMENT };
-  int mstyle;
-
-  // sine: a_c(t) = acc_amp[c] sin(omega[c] t + acc_phase[c]) for active c,
-  // the amplitude and phase of the acceleration derived from the user's
-  // (amplitude kind, A, f, phi); start_steady selects the integration constants
-  int active[3];
-  double user_amp[3], freq[3], user_phase[3];
-  double acc_amp[3], omega[3], acc_phase[3];
-  int amplitude_kind, start_steady;
-
-  // file: record component map[c] drives direction c (-1: none)
-  std::string file_path;
-  int file_format;    // 0 at2, 1 columns
-  double scale;
-  int baseline_linear;
-  int comp_of_dir[3];
-  DSPH::GroundMotion motion;
+  int style;                      // index of the kind of motion (DSPHGround::style_index)
+  DSPHGround::Motion *motion;     // the kind, with its arguments
   int warned_end;
 
   double **xref;       // per-atom unwrapped position at t = 0
@@ -97,8 +79,7 @@ class FixDSPHGround : public Fix {
   class Fix *integrator;    // found by style: its sums by compute_vector()
   DSPHState::View state;
 
-  void parse_sine(int narg, char **arg, int &iarg);
-  void read_record();
+  void parse_args(int narg, char **arg);
   void set_state(bool positions);
   void reference_position(int i);
 };

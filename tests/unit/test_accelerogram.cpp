@@ -410,3 +410,15 @@ TEST(ElCentro, BaselineCorrectionAndQuotableNumbers)
                 gm.final_displacement(0));
   }
 }
+
+// fix dsph/ground file without format: the extension decides
+TEST(Accelerogram, FormatFromTheExtension)
+{
+  EXPECT_TRUE(is_at2_path("elcentro.at2"));
+  EXPECT_TRUE(is_at2_path("dir/RSN6.AT2"));
+  EXPECT_TRUE(is_at2_path(".At2"));
+  EXPECT_FALSE(is_at2_path("at2"));
+  EXPECT_FALSE(is_at2_path("record.txt"));
+  EXPECT_FALSE(is_at2_path("record.at2.txt"));
+  EXPECT_FALSE(is_at2_path(""));
+}
