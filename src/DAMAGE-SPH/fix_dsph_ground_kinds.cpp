@@ -1,6 +1,6 @@
-// DAMAGE-SPH: the kinds of motion of fix dsph/ground (dsph_ground_kinds.h).
+// DAMAGE-SPH: the kinds of motion of fix dsph/ground (fix_dsph_ground_kinds.h).
 
-#include "dsph_ground_kinds.h"
+#include "fix_dsph_ground_kinds.h"
 
 #include "comm.h"
 #include "dsph_args.h"

@@ -4,8 +4,8 @@
    (dsph_ground_sine.h, dsph_accelerogram.h), the classes here add the
    LAMMPS side: errors, the record read on rank 0, the log. */
 
-#ifndef LMP_DSPH_GROUND_KINDS_H
-#define LMP_DSPH_GROUND_KINDS_H
+#ifndef LMP_FIX_DSPH_GROUND_KINDS_H
+#define LMP_FIX_DSPH_GROUND_KINDS_H
 
 #include "pointers.h"
 
