@@ -1,9 +1,10 @@
 // DAMAGE-SPH: fix dsph/ground -- prescribed ground motion and the work it does.
 //
-// Where in the step (Verlet, fix dsph/integrate defined BEFORE this fix):
+// Where in the step (Verlet; fix dsph/integrate leaves this fix's group
+// alone, so the order in which the two are defined does not matter):
 //
 //   initial_integrate  dsph/integrate: v_half = v + dt/2 a, x += dt v_half,
-//                      v_eval = v_half
+//                      v_eval = v_half for the particles not in this group
 //                      this fix:  du = u_g(t_n+1) - u_g(t_n)
 //                                 W_old = sum_g f_g . du  (f is still the
 //                                 complete force of the previous step)
@@ -13,7 +14,7 @@
 //                      velocity; for the ground the one consistent with its
 //                      displacement), forces at the new positions and state
 //   post_force         other fixes (gravity, ...) complete f
-//   final_integrate    dsph/integrate: v = v_half + dt/2 a
+//   final_integrate    dsph/integrate: v = v_half + dt/2 a (not this group)
 //                      this fix:  v = v_g(t_n+1); W_new = sum_g f_g . du
 //                                 W += 1/2 M_g (|v_g(t_n+1)|^2 - |v_g(t_n)|^2)
 //                                      - (W_old + W_new) / 2
@@ -157,20 +158,9 @@ void FixDSPHGround::init()
 {
   integrator = DSPHCompat::find_fix_by_style(modify, "dsph/integrate");
   if (!integrator)
-    error->all(FLERR, "Fix dsph/ground {} requires fix dsph/integrate (defined before it)", id);
+    error->all(FLERR, "Fix dsph/ground {} requires fix dsph/integrate", id);
   if (!state.bind(atom))
     error->all(FLERR, "Fix dsph/ground {}: the per-particle state of dsph/solid is missing", id);
-  int iself = -1, iint = -1, i = 0;
-  for (Fix *fix : DSPHCompat::fix_list(modify)) {
-    if (fix == this) iself = i;
-    if (fix == integrator) iint = i;
-    ++i;
-  }
-  if (iint > iself)
-    error->all(FLERR,
-               "Fix dsph/ground {} must be defined after fix dsph/integrate {}: it overwrites "
-               "the ground particles' x and v after dsph/integrate has advanced them",
-               id, integrator->id);
 
   const bigint n = group->count(igroup);
   if (n == 0 && comm->me == 0)

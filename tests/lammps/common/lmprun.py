@@ -211,7 +211,7 @@ def check(cond, msg, out=None):
 
 
 def thermo(out):
-    """Last thermo block: list of dicts keyed by column name."""
+    """The thermo blocks of a log, each a list of dicts keyed by column name."""
     blocks = []
     lines = out.splitlines()
     i = 0

@@ -392,12 +392,19 @@ for args, pieces in errors:
     err = "\n".join(l for l in out.splitlines() if l.startswith("ERROR"))
     check(all(p in err for p in pieces), "'{}': {}".format(args, err.strip()), out)
 
-# order: dsph/ground before dsph/integrate is refused at init
-inp = base_input("sine x 1 10 0", 0.005).replace(
+# order: dsph/integrate leaves the ground's particles to dsph/ground (one
+# writer of x, v and v_eval each), so defining the ground first gives the
+# same run to the last digit
+after = base_input("sine x 1 10 0", 0.005)
+before = after.replace(
     "fix             int all dsph/integrate\nfix             g ground dsph/ground sine x 1 10 0\n",
     "fix             g ground dsph/ground sine x 1 10 0\nfix             int all dsph/integrate\n")
-out = run(inp + "run 0\n", cwd=tmp, expect_fail=True)
-check("must be defined after fix dsph/integrate" in out, "fix order is checked in init()", out)
+check(before != after, "the input with the ground first differs from the usual one")
+order = "thermo 20\nthermo_style custom step f_g ke pe c_thermo_press\nthermo_modify format float %.15g\n"
+runs = [thermo(run(inp + order + "run 200\n", cwd=tmp))[-1] for inp in (after, before)]
+check(len(runs[0]) == 11 and runs[0] == runs[1],
+      "ground defined before or after dsph/integrate: identical thermo over 200 steps "
+      "({} rows)".format(len(runs[0])), "{}\n{}".format(runs[0][-1:], runs[1][-1:]))
 
 # an empty group only warns
 inp = base_input("sine x 1 10 0", 0.005).replace("group           ground region gr",
