@@ -22,7 +22,7 @@ for inp in "$work"/examples/*/in.*; do
   (cd "$(dirname "$inp")" && "$lmp" -in "$(basename "$inp")" -log none -echo none \
      > "$work/$ex.$name.out" 2>&1) || echo "FAILED $ex/$name" >> "$out/failed"
   grep '^VERIFY' "$work/$ex.$name.out" > "$out/$ex.$name.verify" || true
-  grep -v -E 'Loop time|Performance|CPU use|%|MPI task|OpenMP|Total wall|Nlocal|Nghost|Neighs|FullNghs|Ave neighs|Neighbor list builds|Dangerous|Memory usage|Per MPI rank|Reading|read_data CPU|Total # of neighbors|WARNING' \
+  grep -v -E 'Loop time|Performance|CPU use|%|MPI task|OpenMP|Total wall|Nlocal|Nghost|Neighs|FullNghs|Ave neighs|Neighbor list builds|Dangerous|Memory usage|Per MPI rank|Reading|CPU = |Total # of neighbors|WARNING|^[A-Za-z]+ +\|' \
      "$work/$ex.$name.out" > "$out/$ex.$name.thermo" || true
 done
 (cd "$work/examples/koyna" && mpirun --allow-run-as-root --oversubscribe -np 2 "$lmp" -in koyna.in \

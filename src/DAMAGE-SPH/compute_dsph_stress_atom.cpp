@@ -8,6 +8,7 @@
 #include "fix_dsph_state.h"
 
 #include "atom.h"
+#include "dsph_args.h"
 #include "dsph_compat.h"
 #include "dsph_elastic.h"
 #include "dsph_principal.h"
@@ -24,21 +25,11 @@ ComputeDSPHStressAtom::ComputeDSPHStressAtom(LAMMPS *lmp, int narg, char **arg) 
     Compute(lmp, narg, arg), nmax(0), damaged(1), values(nullptr), pair(nullptr),
     integrator(nullptr)
 {
-  int iarg = 3;
-  while (iarg < narg) {
-    if (strcmp(arg[iarg], "stress") == 0) {
-      if (iarg + 2 > narg)
-        error->all(FLERR, "Compute dsph/stress/atom: keyword stress needs damaged or undamaged");
-      if (strcmp(arg[iarg + 1], "damaged") == 0)
-        damaged = 1;
-      else if (strcmp(arg[iarg + 1], "undamaged") == 0)
-        damaged = 0;
-      else
-        error->all(FLERR, "Compute dsph/stress/atom: stress must be damaged or undamaged, got '{}'",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "stress") != 0)
       error->all(FLERR, "Compute dsph/stress/atom: unknown keyword '{}' (allowed: stress)", arg[iarg]);
+    damaged = DSPHArgs::keyword_choice(error, FLERR, "Compute dsph/stress/atom", narg, arg, iarg,
+                                       {"damaged", "undamaged"}) == 0;
   }
   peratom_flag = 1;
   size_peratom_cols = NCOLS;

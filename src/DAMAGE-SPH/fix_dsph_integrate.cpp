@@ -66,62 +66,7 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg < 3) error->all(FLERR, "Illegal fix dsph/integrate command: fix ID group dsph/integrate [keyword value ...]");
 
-  int iarg = 3;
-  // value of a yes/no keyword at arg[iarg]
-  auto yes_no = [&](const std::string &kw) {
-    if (iarg + 2 > narg) error->all(FLERR, "Fix dsph/integrate: keyword {} needs yes or no", kw);
-    const std::string val = arg[iarg + 1];
-    if (val != "yes" && val != "no")
-      error->all(FLERR, "Fix dsph/integrate: {} must be yes or no, got '{}'", kw, val);
-    return val == "yes";
-  };
-  while (iarg < narg) {
-    std::string kw = arg[iarg];
-    if (kw == "cfl") {
-      if (iarg + 2 > narg) error->all(FLERR, "Fix dsph/integrate: keyword cfl needs a value");
-      cfl = DSPHArgs::number(error, FLERR, "Fix dsph/integrate", "cfl", arg[iarg + 1]);
-      if (cfl <= 0.0 || cfl > 1.0)
-        error->all(FLERR, "Fix dsph/integrate: cfl must be in (0,1], got {}", cfl);
-      iarg += 2;
-    } else if (kw == "auto_dt") {
-      auto_dt = yes_no(kw) ? 1 : 0;
-      iarg += 2;
-    } else if (kw == "density_band") {
-      if (iarg + 3 > narg)
-        error->all(FLERR, "Fix dsph/integrate: keyword density_band needs two values (lo hi)");
-      const char *cmd = "Fix dsph/integrate";
-      rho_lo = DSPHArgs::number(error, FLERR, cmd, "density_band lo", arg[iarg + 1]);
-      rho_hi = DSPHArgs::number(error, FLERR, cmd, "density_band hi", arg[iarg + 2]);
-      if (rho_lo <= 0.0 || rho_lo >= 1.0 || rho_hi <= 1.0)
-        error->all(FLERR,
-                   "Fix dsph/integrate: density_band needs 0 < lo < 1 < hi (ratios rho/rho0), "
-                   "got {} {}", rho_lo, rho_hi);
-      iarg += 3;
-    } else if (kw == "max_damage_step") {
-      if (iarg + 2 > narg)
-        error->all(FLERR, "Fix dsph/integrate: keyword max_damage_step needs a value");
-      max_damage_step =
-          DSPHArgs::number(error, FLERR, "Fix dsph/integrate", "max_damage_step", arg[iarg + 1]);
-      if (max_damage_step <= 0.0 || max_damage_step > 1.0)
-        error->all(FLERR, "Fix dsph/integrate: max_damage_step must be in (0,1], got {}",
-                   max_damage_step);
-      iarg += 2;
-    } else if (kw == "crack_speed_limit") {
-      crack_limit = yes_no(kw);
-      iarg += 2;
-    } else if (kw == "dt_max_ratio") {
-      if (iarg + 2 > narg)
-        error->all(FLERR, "Fix dsph/integrate: keyword dt_max_ratio needs a value (0 = no limit)");
-      dt_max_ratio = DSPHArgs::number(error, FLERR, "Fix dsph/integrate", "dt_max_ratio", arg[iarg + 1]);
-      if (dt_max_ratio != 0.0 && !(dt_max_ratio >= 1.0))
-        error->all(FLERR, "Fix dsph/integrate: dt_max_ratio must be >= 1, or 0 for no limit; got {}",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else
-      error->all(FLERR,
-                 "Fix dsph/integrate: unknown keyword '{}' (allowed: cfl, auto_dt, "
-                 "density_band, max_damage_step, crack_speed_limit, dt_max_ratio)", kw);
-  }
+  for (int iarg = 3; iarg < narg;) iarg = parse_keyword(narg, arg, iarg);
 
   if (Fix *other = DSPHCompat::find_fix_by_style(modify, "dsph/integrate"))
     error->all(FLERR, "Fix dsph/integrate: only one instance is allowed (found fix {})",
@@ -136,6 +81,46 @@ FixDSPHIntegrate::FixDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
   // dt and time are intensive; counts and energies are sums
   extvector = -1;
   extlist = new int[7]{0, 1, 0, 1, 1, 1, 1};
+}
+
+// one keyword at arg[iarg] and its values; returns the index of the next
+int FixDSPHIntegrate::parse_keyword(int narg, char **arg, int iarg)
+{
+  using namespace DSPHArgs;
+  const char *cmd = "Fix dsph/integrate";
+  const std::string kw = arg[iarg];
+  if (kw == "cfl") {
+    cfl = keyword_number(error, FLERR, cmd, narg, arg, iarg, "a value");
+    if (cfl <= 0.0 || cfl > 1.0)
+      error->all(FLERR, "Fix dsph/integrate: cfl must be in (0,1], got {}", cfl);
+  } else if (kw == "auto_dt") {
+    auto_dt = keyword_yes_no(error, FLERR, cmd, narg, arg, iarg) ? 1 : 0;
+  } else if (kw == "density_band") {
+    need(error, FLERR, cmd, narg, arg, iarg, 2, "two values (lo hi)");
+    rho_lo = number(error, FLERR, cmd, "density_band lo", arg[iarg + 1]);
+    rho_hi = number(error, FLERR, cmd, "density_band hi", arg[iarg + 2]);
+    if (rho_lo <= 0.0 || rho_lo >= 1.0 || rho_hi <= 1.0)
+      error->all(FLERR,
+                 "Fix dsph/integrate: density_band needs 0 < lo < 1 < hi (ratios rho/rho0), "
+                 "got {} {}", rho_lo, rho_hi);
+    return iarg + 3;
+  } else if (kw == "max_damage_step") {
+    max_damage_step = keyword_number(error, FLERR, cmd, narg, arg, iarg, "a value");
+    if (max_damage_step <= 0.0 || max_damage_step > 1.0)
+      error->all(FLERR, "Fix dsph/integrate: max_damage_step must be in (0,1], got {}",
+                 max_damage_step);
+  } else if (kw == "crack_speed_limit") {
+    crack_limit = keyword_yes_no(error, FLERR, cmd, narg, arg, iarg);
+  } else if (kw == "dt_max_ratio") {
+    dt_max_ratio = keyword_number(error, FLERR, cmd, narg, arg, iarg, "a value (0 = no limit)");
+    if (dt_max_ratio != 0.0 && !(dt_max_ratio >= 1.0))
+      error->all(FLERR, "Fix dsph/integrate: dt_max_ratio must be >= 1, or 0 for no limit; got {}",
+                 arg[iarg + 1]);
+  } else
+    error->all(FLERR,
+               "Fix dsph/integrate: unknown keyword '{}' (allowed: cfl, auto_dt, "
+               "density_band, max_damage_step, crack_speed_limit, dt_max_ratio)", kw);
+  return iarg + 2;
 }
 
 // the state fix and the rate pass are made here, not in the constructor:

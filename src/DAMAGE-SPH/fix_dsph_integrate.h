@@ -64,6 +64,7 @@ class FixDSPHIntegrate : public Fix {
   int prescribed_bits = 0;          // groups of fix dsph/ground: x, v, v_eval prescribed there
   DSPHState::View state;
 
+  int parse_keyword(int narg, char **arg, int iarg);
   double *scalar(DSPHState::Scalar s) const { return state.scalar(s); }
   double **tensor(DSPHState::Tensor t) const { return state.tensor(t); }
   class FixDSPHState *state_fix();

@@ -37,6 +37,8 @@
 using namespace LAMMPS_NS;
 using namespace DSPHState;
 
+static const char *const kCmd = "Pair style dsph/solid";
+
 namespace {
 // forward communication: before the force pass the advanced rho, S and D
 // (and S_r with damage_stress degrade), v_eval where the rate pass of this
@@ -112,120 +114,12 @@ void PairDSPHSolid::settings(int narg, char **arg)
                       "dx [hfac eta] [kernel cubic|wendland] [visc alpha beta|off] "
                       "[artstress eps n [standard|dissipative|shifted]|off] [vgrad plain|adjoint|corrected] [formulation plain|corrected] "
                       "[neigh half|full] [flaws seed|off] [damage_stress principal|degrade]'");
-  const char *cmd = "Pair style dsph/solid";
-  model.dx = DSPHArgs::number(error, FLERR, cmd, "dx", arg[0]);
+  model.dx = DSPHArgs::number(error, FLERR, kCmd, "dx", arg[0]);
   if (model.dx <= 0.0)
     error->all(FLERR, "Pair style dsph/solid: particle spacing dx must be > 0, got {}", model.dx);
-
-  int iarg = 1;
   int vgrad_given = -1;
-  auto need = [&](int n, const char *what) {
-    if (iarg + n >= narg)
-      error->all(FLERR, "Pair style dsph/solid: keyword {} needs {}", arg[iarg], what);
-  };
-  // value of a two-way keyword: 0 for the first word, 1 for the second
-  auto one_of = [&](const char *first, const char *second) {
-    need(1, fmt::format("{} or {}", first, second).c_str());
-    const std::string which = arg[iarg + 1];
-    if (which != first && which != second)
-      error->all(FLERR, "Pair style dsph/solid: {} must be {} or {}, got '{}'", arg[iarg], first,
-                 second, which);
-    return (which == second) ? 1 : 0;
-  };
-  while (iarg < narg) {
-    std::string kw = arg[iarg];
-    if (kw == "hfac") {
-      need(1, "a value (h/dx)");
-      hfac = DSPHArgs::number(error, FLERR, cmd, "hfac", arg[iarg + 1]);
-      if (hfac < 0.8 || hfac > 3.0)
-        error->all(FLERR, "Pair style dsph/solid: hfac (h/dx) must be in [0.8, 3], got {}", hfac);
-      iarg += 2;
-    } else if (kw == "kernel") {
-      need(1, "cubic or wendland");
-      std::string k = arg[iarg + 1];
-      if (k == "cubic")
-        model.kernel = DSPH::KernelType::CubicSpline;
-      else if (k == "wendland")
-        model.kernel = DSPH::KernelType::WendlandC2;
-      else
-        error->all(FLERR, "Pair style dsph/solid: unknown kernel '{}' (allowed: cubic, wendland)", k);
-      iarg += 2;
-    } else if (kw == "visc") {
-      need(1, "alpha beta, or off");
-      if (strcmp(arg[iarg + 1], "off") == 0) {
-        visc_alpha = visc_beta = 0.0;
-        iarg += 2;
-      } else {
-        need(2, "alpha beta, or off");
-        visc_alpha = DSPHArgs::number(error, FLERR, cmd, "visc alpha", arg[iarg + 1]);
-        visc_beta = DSPHArgs::number(error, FLERR, cmd, "visc beta", arg[iarg + 2]);
-        if (visc_alpha < 0.0 || visc_beta < 0.0)
-          error->all(FLERR, "Pair style dsph/solid: visc alpha and beta must be >= 0, got {} {}",
-                     visc_alpha, visc_beta);
-        iarg += 3;
-      }
-    } else if (kw == "artstress") {
-      need(1, "eps n, or off");
-      if (strcmp(arg[iarg + 1], "off") == 0) {
-        art_eps = 0.0;
-        iarg += 2;
-      } else {
-        need(2, "eps n, or off");
-        art_eps = DSPHArgs::number(error, FLERR, cmd, "artstress eps", arg[iarg + 1]);
-        art_n = DSPHArgs::integer(error, FLERR, cmd, "artstress n", arg[iarg + 2]);
-        if (art_eps <= 0.0 || art_eps > 1.0)
-          error->all(FLERR, "Pair style dsph/solid: artstress eps must be in (0,1], got {}", art_eps);
-        if (art_n < 1 || art_n > 12)
-          error->all(FLERR, "Pair style dsph/solid: artstress exponent n must be 1..12, got {}", art_n);
-        iarg += 3;
-        // optional form; no other keyword has these names
-        art_mode = ART_STANDARD;
-        if (iarg < narg) {
-          const std::string form = arg[iarg];
-          if (form == "dissipative") art_mode = ART_DISSIPATIVE;
-          else if (form == "shifted") art_mode = ART_SHIFTED;
-          if (form == "standard" || form == "dissipative" || form == "shifted") ++iarg;
-        }
-      }
-    } else if (kw == "vgrad") {
-      need(1, "plain, adjoint or corrected");
-      const std::string which = arg[iarg + 1];
-      if (which != "plain" && which != "adjoint" && which != "corrected")
-        error->all(FLERR, "Pair style dsph/solid: vgrad must be plain, adjoint or corrected, got '{}'",
-                   which);
-      model.vgrad = (which == "corrected") ? DSPH::VelocityGradient::Corrected
-          : (which == "adjoint")           ? DSPH::VelocityGradient::Adjoint
-                                           : DSPH::VelocityGradient::Plain;
-      vgrad_given = (int) model.vgrad;
-      iarg += 2;
-    } else if (kw == "formulation") {
-      model.formulation_corrected = one_of("plain", "corrected");
-      iarg += 2;
-    } else if (kw == "neigh") {
-      model.full_list = one_of("half", "full");
-      iarg += 2;
-    } else if (kw == "flaws") {
-      need(1, "a random seed > 0, or off");
-      if (strcmp(arg[iarg + 1], "off") == 0) {
-        model.flaws_seed = 0;
-      } else {
-        const bigint seed = DSPHArgs::integer(error, FLERR, cmd, "flaws seed", arg[iarg + 1],
-                                              LLONG_MIN, LLONG_MAX);
-        if (seed <= 0)
-          error->all(FLERR, "Pair style dsph/solid: flaws seed must be > 0, got {}", arg[iarg + 1]);
-        model.flaws_seed = (std::uint64_t) seed;
-      }
-      iarg += 2;
-    } else if (kw == "damage_stress") {
-      model.damaged_stress = one_of("principal", "degrade") ? DSPH::DamagedStress::Degrade
-                                                            : DSPH::DamagedStress::Principal;
-      iarg += 2;
-    } else
-      error->all(FLERR,
-                 "Pair style dsph/solid: unknown keyword '{}' (allowed: hfac, kernel, visc, "
-                 "artstress, vgrad, formulation, neigh, flaws, damage_stress; after artstress "
-                 "eps n the form standard, dissipative or shifted)", kw);
-  }
+  for (int iarg = 1; iarg < narg;) iarg = parse_keyword(narg, arg, iarg, vgrad_given);
+
   // the corrected formulation is built on the corrected velocity gradient
   const bool form_corrected = model.formulation_corrected;
   if (form_corrected && vgrad_given == (int) DSPH::VelocityGradient::Plain)
@@ -237,6 +131,101 @@ void PairDSPHSolid::settings(int narg, char **arg)
                       "gradient; it cannot be combined with vgrad adjoint");
   model.h = hfac * model.dx;
   cut_global = model.cutoff();
+}
+
+// one keyword of pair_style at arg[iarg] and its values; returns the index
+// of the next keyword
+int PairDSPHSolid::parse_keyword(int narg, char **arg, int iarg, int &vgrad_given)
+{
+  using namespace DSPHArgs;
+  const std::string kw = arg[iarg];
+  if (kw == "hfac") {
+    hfac = keyword_number(error, FLERR, kCmd, narg, arg, iarg, "a value (h/dx)");
+    if (hfac < 0.8 || hfac > 3.0)
+      error->all(FLERR, "Pair style dsph/solid: hfac (h/dx) must be in [0.8, 3], got {}", hfac);
+  } else if (kw == "kernel") {
+    need(error, FLERR, kCmd, narg, arg, iarg, 1, "cubic or wendland");
+    const std::string k = arg[iarg + 1];
+    if (k != "cubic" && k != "wendland")
+      error->all(FLERR, "Pair style dsph/solid: unknown kernel '{}' (allowed: cubic, wendland)", k);
+    model.kernel = (k == "cubic") ? DSPH::KernelType::CubicSpline : DSPH::KernelType::WendlandC2;
+  } else if (kw == "visc") {
+    return parse_visc(narg, arg, iarg);
+  } else if (kw == "artstress") {
+    return parse_artstress(narg, arg, iarg);
+  } else if (kw == "vgrad") {
+    const int k = keyword_choice(error, FLERR, kCmd, narg, arg, iarg, {"plain", "adjoint", "corrected"});
+    model.vgrad = (k == 2) ? DSPH::VelocityGradient::Corrected
+        : (k == 1)         ? DSPH::VelocityGradient::Adjoint
+                           : DSPH::VelocityGradient::Plain;
+    vgrad_given = (int) model.vgrad;
+  } else if (kw == "formulation") {
+    model.formulation_corrected = keyword_choice(error, FLERR, kCmd, narg, arg, iarg, {"plain", "corrected"});
+  } else if (kw == "neigh") {
+    model.full_list = keyword_choice(error, FLERR, kCmd, narg, arg, iarg, {"half", "full"});
+  } else if (kw == "flaws") {
+    need(error, FLERR, kCmd, narg, arg, iarg, 1, "a random seed > 0, or off");
+    if (strcmp(arg[iarg + 1], "off") == 0) {
+      model.flaws_seed = 0;
+    } else {
+      const bigint seed =
+          integer(error, FLERR, kCmd, "flaws seed", arg[iarg + 1], LLONG_MIN, LLONG_MAX);
+      if (seed <= 0)
+        error->all(FLERR, "Pair style dsph/solid: flaws seed must be > 0, got {}", arg[iarg + 1]);
+      model.flaws_seed = (std::uint64_t) seed;
+    }
+  } else if (kw == "damage_stress") {
+    model.damaged_stress = keyword_choice(error, FLERR, kCmd, narg, arg, iarg, {"principal", "degrade"})
+        ? DSPH::DamagedStress::Degrade
+        : DSPH::DamagedStress::Principal;
+  } else
+    error->all(FLERR,
+               "Pair style dsph/solid: unknown keyword '{}' (allowed: hfac, kernel, visc, "
+               "artstress, vgrad, formulation, neigh, flaws, damage_stress; after artstress "
+               "eps n the form standard, dissipative or shifted)", kw);
+  return iarg + 2;
+}
+
+int PairDSPHSolid::parse_visc(int narg, char **arg, int iarg)
+{
+  DSPHArgs::need(error, FLERR, kCmd, narg, arg, iarg, 1, "alpha beta, or off");
+  if (strcmp(arg[iarg + 1], "off") == 0) {
+    visc_alpha = visc_beta = 0.0;
+    return iarg + 2;
+  }
+  DSPHArgs::need(error, FLERR, kCmd, narg, arg, iarg, 2, "alpha beta, or off");
+  visc_alpha = DSPHArgs::number(error, FLERR, kCmd, "visc alpha", arg[iarg + 1]);
+  visc_beta = DSPHArgs::number(error, FLERR, kCmd, "visc beta", arg[iarg + 2]);
+  if (visc_alpha < 0.0 || visc_beta < 0.0)
+    error->all(FLERR, "Pair style dsph/solid: visc alpha and beta must be >= 0, got {} {}",
+               visc_alpha, visc_beta);
+  return iarg + 3;
+}
+
+int PairDSPHSolid::parse_artstress(int narg, char **arg, int iarg)
+{
+  DSPHArgs::need(error, FLERR, kCmd, narg, arg, iarg, 1, "eps n, or off");
+  if (strcmp(arg[iarg + 1], "off") == 0) {
+    art_eps = 0.0;
+    return iarg + 2;
+  }
+  DSPHArgs::need(error, FLERR, kCmd, narg, arg, iarg, 2, "eps n, or off");
+  art_eps = DSPHArgs::number(error, FLERR, kCmd, "artstress eps", arg[iarg + 1]);
+  art_n = DSPHArgs::integer(error, FLERR, kCmd, "artstress n", arg[iarg + 2]);
+  if (art_eps <= 0.0 || art_eps > 1.0)
+    error->all(FLERR, "Pair style dsph/solid: artstress eps must be in (0,1], got {}", art_eps);
+  if (art_n < 1 || art_n > 12)
+    error->all(FLERR, "Pair style dsph/solid: artstress exponent n must be 1..12, got {}", art_n);
+  iarg += 3;
+  // optional form; no other keyword has these names
+  art_mode = ART_STANDARD;
+  if (iarg < narg) {
+    const std::string form = arg[iarg];
+    if (form == "dissipative") art_mode = ART_DISSIPATIVE;
+    else if (form == "shifted") art_mode = ART_SHIFTED;
+    if (form == "standard" || form == "dissipative" || form == "shifted") ++iarg;
+  }
+  return iarg;
 }
 
 /* ----------------------------------------------------------------------

@@ -97,6 +97,9 @@ class PairDSPHSolid : public Pair {
   int reverse_stage;    // which fields pack_reverse_comm sends
 
   template <class Shape, int DIM, int VISC, int ART, int FORM> struct ForcePass;
+  int parse_keyword(int narg, char **arg, int iarg, int &vgrad_given);
+  int parse_visc(int narg, char **arg, int iarg);
+  int parse_artstress(int narg, char **arg, int iarg);
   void allocate();
   void grow_work(int);
   void destroy_work();
