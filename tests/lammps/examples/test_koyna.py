@@ -15,6 +15,11 @@ Checks against the paper (Das & Cleary) and the energy books:
   dissipation, closed to 5e-4 of the work at every output (measured 1.6e-4
   with the scene's damage_stress degrade and vgrad adjoint; 3e-2 with vgrad
   plain, whose stress power is not the forces' work across cracks);
+- the crest block detaches (no chain of intact particles joins the top
+  rows to the base, dsph_analysis.koyna_odds.detached) at 0.15 +- 0.02 s;
+- the damage fraction of the dam at 0.3 s is within 20 % of the documented
+  0.0246 (doc/validation/koyna.md; measured 0.02458 in this configuration,
+  0.0245 in the full default run): twice the damage fails, as does none;
 - the fracture dissipation is positive and never decreases;
 - broken material carries bounded stress: after 0.2 s no fully damaged
   particle's von Mises stress exceeds 50 MPa (measured 0; principal: up to
@@ -33,6 +38,7 @@ import numpy as np
 
 from lmprun import run, check, fail, SOURCE_DIR
 from dsph_inputs import material
+from dsph_analysis import koyna_odds
 
 EXAMPLE = os.path.join(SOURCE_DIR, "examples", "koyna", "koyna.in")
 POT = os.path.join(SOURCE_DIR, "potentials", "koyna.dsph")
@@ -86,6 +92,14 @@ near = np.mean(np.hypot(xy[:, 0] - NECK[0], xy[:, 1] - NECK[1]) < 12.0)
 low = int(np.sum(xy[:, 1] < 8.0))
 check(near >= 0.5, "first damage at the neck: {:.0%} of {} damaged particles within 12 m of (19.25, 66.5)".format(near, len(xy)))
 check(low == 0, "no first damage near the dam-base interface (y < 8 m): {}".format(low))
+
+m = koyna_odds.measure_run(tmp, 1.0)
+check(m["detached"] and abs(m["detach_t"] - 0.15) <= 0.02,
+      "crest detached at {} s (documented 0.15 s, tolerance 0.02 s)".format(m["detach_t"]))
+D_DOC = 0.0246
+d03 = float(np.interp(0.3, t, dfrac))
+check(abs(d03 - D_DOC) <= 0.2 * D_DOC,
+      "damage fraction at 0.3 s {:.5f} (documented {}, tolerance 20 %)".format(d03, D_DOC))
 
 W, efrac, resid = s[:, 9], s[:, 11], s[:, 12]
 scale = np.max(np.abs(W))
