@@ -115,6 +115,15 @@ target_link_libraries(dsph_styles PUBLIC dsph_physics MPI::MPI_CXX)
 # -fno-math-errno: std::sqrt in the pair loops becomes one instruction (the
 # package never reads errno); results are unchanged
 target_compile_options(dsph_styles PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
+# -DDSPH_ARCH=native (or x86-64-v3, ...): the package's loops for that
+# instruction set; measured on the 2D block 3226 -> 2648 instructions per
+# particle-step with x86-64-v3 and a 10-18 % faster force pass
+# (doc/performance.md, "SIMD"). Results then differ at round-off (fused
+# multiply-adds); the default is a portable build.
+set(DSPH_ARCH "" CACHE STRING "-march= value for the package's styles (empty: portable)")
+if(DSPH_ARCH)
+  target_compile_options(dsph_styles PRIVATE -march=${DSPH_ARCH})
+endif()
 
 if(DSPH_BUILD_PLUGIN_2025)
   dsph_lammps_version("${DSPH_LAMMPS2025_SOURCE_DIR}" _v2025 _std2025)
