@@ -3,7 +3,7 @@
 Usage (from examples/koyna, after a run):
   PYTHONPATH=../../python python3 -m dsph_analysis.koyna_metrics [TAG] [--json]
 
-Reads TAG_series.dat, TAG.dump and TAG_spectrum.dat (TAG defaults to koyna)
+Reads TAG_series.dat, TAG.bin (or TAG.dump) and TAG_spectrum.dat (TAG defaults to koyna)
 and prints, next to the paper's values (SPEC: Das & Cleary):
 first damage time and site, damage fraction at 0.37 s, 0.44 s and at the
 end, the cycle-mean kinetic energy maximum and its time, the elastic-energy
@@ -13,6 +13,8 @@ range, the early wave stress and the spectral peaks.
 import argparse
 import json
 import math
+import os
+import struct
 
 import numpy as np
 
@@ -53,8 +55,21 @@ def read_series(path):
     return {name: data[:, k] for k, name in enumerate(COLS[: data.shape[1]])}
 
 
+def dump_path(tag):
+    """TAG.bin (koyna.in's default binary dump) or TAG.dump (text,
+    -var dump_format text), whichever was written last."""
+    have = [p for p in (tag + ".bin", tag + ".dump") if os.path.exists(p)]
+    if not have:
+        return tag + ".bin"
+    return max(have, key=os.path.getmtime)
+
+
 def read_dump(path, want=None):
-    """Yield (step, columns dict) per frame of a dump custom text file."""
+    """Yield (step, columns dict) per frame of a dump custom file: text, or
+    LAMMPS' binary format when the name ends in .bin."""
+    if path.endswith(".bin"):
+        yield from read_dump_binary(path, want)
+        return
     with open(path) as f:
         while True:
             line = f.readline()
@@ -73,6 +88,50 @@ def read_dump(path, want=None):
                 continue
             arr = np.array([r.split() for r in rows], dtype=float).reshape(n, len(names))
             yield step, {nm: arr[:, k] for k, nm in enumerate(names)}
+
+
+def read_dump_binary(path, want=None):
+    """The frames of a binary dump custom file (the layout LAMMPS writes
+    since 2020, with the magic string, revision, units, time and column
+    names in each frame's header; read as LAMMPS' tools/binary2txt does)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    pos = 0
+
+    def take(fmt):
+        nonlocal pos
+        vals = struct.unpack_from("<" + fmt, data, pos)
+        pos += struct.calcsize("<" + fmt)
+        return vals
+
+    while pos < len(data):
+        (marker,) = take("q")
+        if marker >= 0:
+            raise ValueError("{}: a binary dump without the format header (LAMMPS before 2020)".format(path))
+        pos += -marker                        # magic string
+        take("ii")                            # endianness, format revision
+        step, natoms, triclinic = take("qqi")
+        take("6i")                            # boundary flags
+        take("9d" if triclinic else "6d")     # box
+        (nfield,) = take("i")
+        (nunit,) = take("i")
+        pos += nunit                          # unit style, in the first frame only
+        (has_time,) = take("b")
+        if has_time:
+            take("d")
+        (ncol,) = take("i")
+        names = data[pos:pos + ncol].decode().split()
+        pos += ncol
+        (nchunk,) = take("i")
+        chunks = []
+        for _ in range(nchunk):
+            (n,) = take("i")
+            chunks.append(np.frombuffer(data, dtype="<f8", count=n, offset=pos))
+            pos += 8 * n
+        if want is not None and not want(step):
+            continue
+        arr = np.concatenate(chunks).reshape(int(natoms), nfield)
+        yield step, {nm: arr[:, k] for k, nm in enumerate(names)}
 
 
 def read_peaks(path):
@@ -137,7 +196,7 @@ def measure(tag, period=0.1):
     # first frame that has any (frames and series rows share the cadence)
     out["first_damage_site"] = (float("nan"), float("nan"))
     if len(dmg):
-        for step, fr in read_dump(tag + ".dump"):
+        for step, fr in read_dump(dump_path(tag)):
             hit = (fr["d_dsph_damage"] > 0) & (fr["type"] == 1)
             if hit.any():
                 x, y = fr["x"][hit], fr["y"][hit]

@@ -114,7 +114,7 @@ def measure_run(d, dx):
     """The metrics of one finished run in folder d (tag 'k')."""
     # a path prefix, not a chdir: several runs are measured at once in threads
     m = koyna_metrics.measure(os.path.join(d, "k"))
-    frames = list(koyna_metrics.read_dump(os.path.join(d, "k.dump")))
+    frames = list(koyna_metrics.read_dump(koyna_metrics.dump_path(os.path.join(d, "k"))))
     first, last = frames[0][1], frames[-1][1]
     dam = first["type"] == 1
     if not np.array_equal(first["id"], last["id"]):

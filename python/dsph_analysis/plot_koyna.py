@@ -3,7 +3,7 @@
 Usage (from examples/koyna, after the run; Debian's python3 with matplotlib):
   PYTHONPATH=../../python /usr/bin/python3 -m dsph_analysis.plot_koyna [TAG] [--outdir DIR] [--movie]
 
-Reads TAG_series.dat, TAG.dump and TAG_spectrum.dat (TAG defaults to koyna)
+Reads TAG_series.dat, TAG.bin (or TAG.dump) and TAG_spectrum.dat (TAG defaults to koyna)
 and writes into DIR (default: the current folder):
   TAG_fig2_early_waves.png   von Mises stress of the early waves (0-70 MPa)
   TAG_fig3_fracture.png      von Mises stress (0-300 MPa, --vmax; and on the paper's 0-12.5 GPa
@@ -27,7 +27,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .koyna_metrics import cycle_mean, read_dump, read_series  # noqa: E402
+from .koyna_metrics import cycle_mean, dump_path, read_dump, read_series  # noqa: E402
 
 FRACTURE_TIMES = (0.10, 0.15, 0.20, 0.26, 0.30, 0.38, 0.44, 1.0, 2.5)
 EARLY_TIMES = (0.02, 0.04, 0.06, 0.08)
@@ -38,7 +38,7 @@ def frames_at(tag, times, series_t):
     cadence = series_t[1] - series_t[0]
     want = {int(round(t / cadence)): t for t in times if t <= series_t[-1] + 1e-9}
     got = {}
-    for k, (step, fr) in enumerate(read_dump(tag + ".dump")):
+    for k, (step, fr) in enumerate(read_dump(dump_path(tag))):
         if k in want:
             got[want[k]] = fr
         if len(got) == len(want):
@@ -164,7 +164,7 @@ def movie(tag, outdir, s, vmax, every=2):
     os.makedirs(tmp, exist_ok=True)
     cadence = s["t"][1] - s["t"][0]
     n = 0
-    for k, (step, fr) in enumerate(read_dump(tag + ".dump")):
+    for k, (step, fr) in enumerate(read_dump(dump_path(tag))):
         if k % every:
             continue
         fig, axes = plt.subplots(1, 2, figsize=(9, 4), dpi=90, squeeze=False)

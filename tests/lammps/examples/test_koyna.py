@@ -38,7 +38,7 @@ import numpy as np
 
 from lmprun import run, check, fail, SOURCE_DIR
 from dsph_inputs import material
-from dsph_analysis import koyna_odds
+from dsph_analysis import koyna_metrics, koyna_odds
 
 EXAMPLE = os.path.join(SOURCE_DIR, "examples", "koyna", "koyna.in")
 POT = os.path.join(SOURCE_DIR, "potentials", "koyna.dsph")
@@ -78,12 +78,7 @@ t1 = t[hit[0]]
 check(abs(t1 - 0.09) <= 0.02, "first damage at {:.2f} s (paper 0.09 s, tolerance 0.02 s)".format(t1))
 
 # the first dump frame with damage: where is it?
-frames = open(os.path.join(tmp, "k.dump")).read().split("ITEM: TIMESTEP")[1:]
-for fr in frames:
-    lines = fr.strip().splitlines()
-    names = lines[7].split()[2:]
-    a = np.array([l.split() for l in lines[8:]], dtype=float)
-    col = {n: a[:, k] for k, n in enumerate(names)}
+for _, col in koyna_metrics.read_dump(os.path.join(tmp, "k.bin")):
     dam = (col["d_dsph_damage"] > 0) & (col["type"] == 1)
     if dam.any():
         break

@@ -10,7 +10,12 @@ figures have one panel per instant of the run they show: fig2 the four
 early instants 0.02 to 0.08 s, fig3 and fig6 the paper's instants up to the
 end of the run, 0.10 s only, so fig2 is wider than fig3; fig3 has two rows
 (stress and damage), fig6 one. A run without the series file stops with an
-error instead of drawing empty figures."""
+error instead of drawing empty figures.
+
+The run's binary dump (koyna.in's default, k.bin) read by
+dsph_analysis.koyna_metrics.read_dump gives the frames of the same run's
+text dump (-var dump_format text, k.dump, written with %.5g): the same steps
+and atom IDs, every value within the text's 5 significant digits."""
 
 import os
 import subprocess
@@ -32,10 +37,24 @@ except ImportError:
 PLOT = [sys.executable, "-m", "dsph_analysis.plot_koyna"]
 ENV = dict(os.environ, PYTHONPATH=os.path.join(SOURCE_DIR, "python"))
 HERE = example_copy("koyna")
-run(os.path.join(HERE, "koyna.in"), cwd=HERE,
-    variables={"dx": 2.0, "tsettle": 0.05, "tend": 0.12, "img_every": 0, "tag": "k"})
-for f in ("k_series.dat", "k.dump", "k_spectrum.dat"):
+SHORT = {"dx": 2.0, "tsettle": 0.05, "tend": 0.12, "img_every": 0}
+run(os.path.join(HERE, "koyna.in"), cwd=HERE, variables=dict(SHORT, tag="k"))
+for f in ("k_series.dat", "k.bin", "k_spectrum.dat"):
     check(os.path.getsize(os.path.join(HERE, f)) > 0, "the run wrote {}".format(f))
+
+from dsph_analysis.koyna_metrics import read_dump  # noqa: E402
+run(os.path.join(HERE, "koyna.in"), cwd=HERE, variables=dict(SHORT, tag="t", dump_format="text"))
+binary = list(read_dump(os.path.join(HERE, "k.bin")))
+text = list(read_dump(os.path.join(HERE, "t.dump")))
+worst = 0.0
+for (sb, fb), (st, ft) in zip(binary, text):
+    check(sb == st and np.array_equal(fb["id"], ft["id"]) and sorted(fb) == sorted(ft),
+          "binary and text frame at step {}: same step, IDs and columns".format(sb))
+    for c in ft:
+        worst = max(worst, float(np.max(np.abs(fb[c] - ft[c]) / np.maximum(np.abs(fb[c]), 1e-30))))
+check(len(binary) == len(text) > 10 and worst <= 5e-5,
+      "binary dump read back as the text dump: {} frames, largest relative difference {:.2e} "
+      "(%.5g rounds to 5e-5)".format(len(binary), worst))
 
 out = os.path.join(HERE, "figures")
 os.makedirs(out)
