@@ -79,7 +79,9 @@ void ComputeDSPHRates::grow(int n)
   nmax = n;
   memory->create(xhalf, nmax, 3, "dsph/rates:xhalf");
   memory->create(vgrad, nmax, 9, "dsph/rates:vgrad");
-  memory->create(vmoment, nmax, 9, "dsph/rates:vmoment");
+  // the kernel moment only where the gradient is corrected (72 bytes per
+  // particle otherwise unused)
+  if (model->needs_moment()) memory->create(vmoment, nmax, 9, "dsph/rates:vmoment");
   memory->create(pmass, nmax, "dsph/rates:pmass");
   memory->create(pvol, nmax, "dsph/rates:pvol");
   memory->create(pmat, nmax, "dsph/rates:pmat");
@@ -91,7 +93,7 @@ void ComputeDSPHRates::grow(int n)
 
 void ComputeDSPHRates::rate_pass()
 {
-  if (atom->nmax > nmax) grow(atom->nmax);
+  if (atom->nmax > nmax || (model->needs_moment() && !vmoment)) grow(std::max(atom->nmax, nmax));
   // the ghosts still hold the rho of the last force pass if that was the
   // previous step and the ghosts have not been rebuilt since (only fix
   // dsph/integrate changes rho, after this pass)
@@ -291,6 +293,7 @@ void ComputeDSPHRates::unpack_reverse_comm(int n, int *list, double *buf)
 
 double ComputeDSPHRates::memory_usage()
 {
-  // xhalf (3), vgrad, vmoment (9 each), pmass, pvol; pmat
-  return (double) nmax * (23 * sizeof(double) + sizeof(int));
+  // xhalf (3), vgrad (9), vmoment (9, corrected gradient only), pmass,
+  // pvol; pmat
+  return (double) nmax * ((14 + (vmoment ? 9 : 0)) * sizeof(double) + sizeof(int));
 }
