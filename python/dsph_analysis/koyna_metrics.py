@@ -7,7 +7,11 @@ Reads TAG_series.dat, TAG.dump and TAG_spectrum.dat (TAG defaults to koyna)
 and prints, next to the paper's values (SPEC: Das & Cleary):
 first damage time and site, damage fraction at 0.37 s, 0.44 s and at the
 end, the cycle-mean kinetic energy maximum and its time, the elastic-energy
-range, the early wave stress and the spectral peaks.
+range, the early wave stress and the spectral peaks; and, for the second
+pass over the readings (doc/validation/koyna.md): the elastic energy's share
+in the base, the spectral power of the 10 and 20 Hz lines, the kinetic
+energy against the rigid-body motion of the forcing, and the crack families
+(damaged dam particles per region box) at the end of the run.
 """
 
 import argparse
@@ -30,7 +34,8 @@ PAPER = {
 }
 
 COLS = ("t Dfrac_dam KE_dam KE_base KE_solid Eel_dam Eel_base Eel_solid PE_all W_ground "
-        "Evisc Efrac residual vM_max_dam vM_max_base atoms opened").split()
+        "Evisc Efrac residual vM_max_dam vM_max_base atoms opened Efric vM_max_broken "
+        "Evisc_dam Evisc_base Evisc_ground").split()
 
 
 # where damage starts: near the neck (the paper's first crack), in the upper
@@ -46,6 +51,58 @@ def region_of(x, y):
     r[y < 8.0] = "interface"
     r[np.hypot(x - NECK[0], y - NECK[1]) < 12.0] = "neck"
     return r
+
+
+# crack families at the end of the run, boxes in the particles' initial
+# positions (first dump frame; x downstream from the heel, y up from the dam
+# base): the paper's first crack at the neck, its middle crack from the
+# inclined downstream face, its late crack from the upstream heel along the
+# dam-base interface; the crest above the neck is reported apart
+FAMILIES = ("neck", "middle", "heel", "crest", "toe")
+HEEL_Y = 8.0       # interface band: the lowest 8 m of the dam
+HEEL_X = 35.0      # upstream half of the 70 m footprint
+D_CRACKED = 0.5    # a particle counts as damaged when D > 0.5
+FAMILY_MIN = 0.01  # a family is present when its damaged particles are >= 1 % of the dam's
+
+
+def family_of(x, y):
+    """neck: within 12 m of the neck; crest: above the neck; heel: y < 8 m and
+    x < 35 m (upstream half of the interface band); toe: y < 8 m, x >= 35 m;
+    middle: the rest of the lower dam (8 m <= y <= 66.5 m, outside the neck
+    circle), which holds the downstream face below the neck"""
+    r = np.full(len(x), "middle", dtype=object)
+    r[y > NECK[1]] = "crest"
+    r[(y < HEEL_Y) & (x >= HEEL_X)] = "toe"
+    r[(y < HEEL_Y) & (x < HEEL_X)] = "heel"
+    r[np.hypot(x - NECK[0], y - NECK[1]) < 12.0] = "neck"
+    return r
+
+
+def read_forcing(tag):
+    """Forcing and masses from the run's log (TAG.log: koyna.in's 'KOYNA forcing'
+    line), or None: per-component ground velocity amplitude [m/s], dam and base
+    mass per metre [kg]"""
+    try:
+        with open(tag + ".log") as f:
+            line = next(ln for ln in f if ln.startswith("KOYNA forcing:"))
+    except (OSError, StopIteration):
+        return None
+    w = line.replace(",", " ").split()
+    get = lambda key: w[w.index(key) + 1]
+    kind, amp, freq, dx = get("kind"), float(get("amplitude")), float(get("f")), float(get("dx"))
+    om = 2.0 * math.pi * freq
+    v = {"velocity": amp, "acceleration": amp / om, "displacement": amp * om}.get(kind, float("nan"))
+    n_dam, n_base = int(w[w.index("dam") - 1]), int(w[w.index("base", w.index("dam")) - 1])
+    return {"v_amp": v, "kind": kind, "dx": dx,
+            "m_dam": n_dam * 2400.0 * dx * dx, "m_base": n_base * 2900.0 * dx * dx}
+
+
+def band_share(freq, psd, f0, half=1.0):
+    """share of the spectral power (sum psd df over f > 0) within f0 +- half"""
+    pos = freq > 0
+    tot = float(np.sum(psd[pos]))
+    sel = pos & (np.abs(freq - f0) <= half)
+    return float(np.sum(psd[sel])) / tot if tot > 0 else float("nan")
 
 
 def read_series(path):
@@ -146,12 +203,75 @@ def measure(tag, period=0.1):
                 r = region_of(x, y)
                 out["first_damage_regions"] = {k: float(np.mean(r == k)) for k in REGIONS}
                 break
+    # elastic energy: share in the base, time mean over t >= 0.1 s (after the
+    # first wave has crossed the scene)
+    ed, eb = s["Eel_dam"][late], s["Eel_base"][late]
+    out["eel_dam_mean"] = float(np.mean(ed))
+    out["eel_base_mean"] = float(np.mean(eb))
+    out["eel_base_share"] = float(np.mean(eb) / max(np.mean(ed + eb), 1e-300))
+    out["resid_end_rel"] = float(s["residual"][-1] / scale)
+    # kinetic energy against the rigid-body motion of the forcing: dam and
+    # base moving with the ground, velocity a sin(wt) in x and in y, have the
+    # cycle-mean kinetic energy 1/2 M a^2 (1/4 M a^2 per component)
+    fo = read_forcing(tag)
+    if fo is not None:
+        a2 = fo["v_amp"] ** 2
+        out["v_amp"] = fo["v_amp"]
+        out["ke_rigid_mean"] = 0.5 * (fo["m_dam"] + fo["m_base"]) * a2
+        out["ke_rigid_mean_dam"] = 0.5 * fo["m_dam"] * a2
+        out["ke_over_rigid"] = out["ke_mean_max"] / out["ke_rigid_mean"]
+        out["ke_dam_over_rigid"] = out["ke_dam_mean_max"] / out["ke_rigid_mean_dam"]
+    try:
+        sp = np.loadtxt(tag + "_spectrum.dat", comments="#", ndmin=2)
+        out["spec_df"] = float(sp[1, 0] - sp[0, 0])
+        for name, c in (("ke", 1), ("eel", 2)):
+            for f0 in (10.0, 20.0):
+                out["{}_band{:.0f}".format(name, f0)] = band_share(sp[:, 0], sp[:, c], f0)
+    except (OSError, IndexError, ValueError):
+        pass
+    try:
+        out.update(crack_families(tag))
+    except (OSError, ValueError, StopIteration):
+        pass
     try:
         pk = read_peaks(tag + "_spectrum.dat")
         out["ke_peaks"] = [float(x) for x in pk[0]]
         out["eel_peaks"] = [float(x) for x in pk[1]]
     except (OSError, IndexError, ValueError):
         pass
+    return out
+
+
+def crack_families(tag):
+    """Damaged dam particles (D > 0.5) per family box at the end of the run, as
+    shares of the dam's particles, and the first frame at which each family
+    is present (share >= FAMILY_MIN)."""
+    frames = read_dump(tag + ".dump")
+    step0, fr0 = next(frames)
+    dam = fr0["type"] == 1
+    ids = fr0["id"][dam].astype(int)
+    fam = dict(zip(ids, family_of(fr0["x"][dam], fr0["y"][dam])))
+    n_dam = len(ids)
+    onset = {k: float("nan") for k in FAMILIES}
+    last = None
+    s = read_series(tag + "_series.dat")
+    times = s["t"]
+    for k, (step, fr) in enumerate(frames, start=1):
+        last = fr
+        hit = (fr["type"] == 1) & (fr["d_dsph_damage"] > D_CRACKED)
+        names = [fam.get(int(i), "") for i in fr["id"][hit]]
+        t = float(times[k]) if k < len(times) else float("nan")
+        for f in FAMILIES:
+            if np.isnan(onset[f]) and names.count(f) >= FAMILY_MIN * n_dam:
+                onset[f] = t
+    out = {}
+    if last is None:
+        return out
+    hit = (last["type"] == 1) & (last["d_dsph_damage"] > D_CRACKED)
+    names = [fam.get(int(i), "") for i in last["id"][hit]]
+    out["families"] = {f: names.count(f) / n_dam for f in FAMILIES}
+    out["family_onset"] = onset
+    out["cracked_end"] = len(names) / n_dam
     return out
 
 
