@@ -5,11 +5,10 @@
 # viscosity, the corrected formulation, explicit flaws), 2.5 s of shaking
 # each (TEND=...), scored against the paper's goal by
 # dsph_analysis.koyna_readings into readings_table.md. Flaw seeds: a scan of
-# seeds 1-16 over 0.5 s of shaking (runs/readings_seed_scan.md), then the two
-# seeds with the largest damage fraction at 0.44 s and the median one over
-# the full time. Outputs in runs/; REUSE=1 keeps finished runs (restart).
+# seeds 1-8 over 0.5 s of shaking (runs/readings_seed_scan.md), then the two
+# seeds with the largest damage fraction at 0.44 s over the full time. Outputs in runs/; REUSE=1 keeps finished runs (restart).
 #
-#   bash readings.sh               (about 30 min on 2 cores)
+#   bash readings.sh               (about 45 min on 2 cores shared with other jobs)
 set -euo pipefail
 cd "$(dirname "$0")"
 TEND=${TEND:-2.5}
@@ -25,21 +24,22 @@ CASES=(
   "r_visc2|artificial viscosity alpha 2, beta 2|-var visc_a 2.0 -var visc_b 2.0"
   "r_visc10|artificial viscosity alpha 1, beta 0|-var visc_a 1.0 -var visc_b 0.0"
   "r_corr|formulation corrected|-var form corrected"
-  "r_b48_A3536|base 142 x 48 m, resultant 5 m/s (3.536 m/s per component)|-var base_d 48 -var A 3.536"
+  "r_base76|base 142 x 76 m (shear layer resonance c_s/4H = 10 Hz)|-var base_d 76"
+  "r_b64_A3536|base 142 x 64 m, resultant 5 m/s (3.536 m/s per component)|-var base_d 64 -var A 3.536"
 )
 run_cases runs/readings_main.md "${CASES[@]}" > /dev/null
 # flaw seeds: short scan, then the outliers and the median seed in full
 SCAN=()
-for s in $(seq 1 16); do SCAN+=("scan_f$s|flaws seed $s|-var flaws $s"); done
-TEND=0.5 run_cases runs/readings_seed_scan.md "${SCAN[@]}" > /dev/null
+for s in $(seq 1 8); do SCAN+=("scan_f$s|flaws seed $s|-var flaws $s"); done
+(TEND=0.5; run_cases runs/readings_seed_scan.md "${SCAN[@]}" > /dev/null)
 mapfile -t PICK < <($PY - <<'PY'
 import numpy as np
 d = []
-for s in range(1, 17):
+for s in range(1, 9):
     a = np.loadtxt("runs/scan_f%d_series.dat" % s, ndmin=2)
     d.append((float(np.interp(0.44, a[:, 0], a[:, 1])), s))
 d.sort()
-for D, s in (d[-1], d[-2], d[len(d) // 2]):
+for D, s in (d[-1], d[-2]):
     print(s)
 PY
 )
