@@ -62,6 +62,23 @@ namespace DSPHCompat {
 #endif
   }
 
+  // an occasional full list for a compute that needs one only when it is
+  // invoked (neighbor->build_one), not at every reneighbouring
+  inline void request_occasional_full_list(Compute *compute, Neighbor *neighbor, int instance_me)
+  {
+#if DSPH_LAMMPS_VERSION < 20220324
+    int irequest = neighbor->request(compute, instance_me);
+    neighbor->requests[irequest]->pair = 0;
+    neighbor->requests[irequest]->compute = 1;
+    neighbor->requests[irequest]->half = 0;
+    neighbor->requests[irequest]->full = 1;
+    neighbor->requests[irequest]->occasional = 1;
+#else
+    (void) instance_me;
+    neighbor->add_request(compute, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+#endif
+  }
+
   // forward/reverse communication of a style's per-atom data
   inline void forward_comm(Comm *comm, Pair *pair)
   {

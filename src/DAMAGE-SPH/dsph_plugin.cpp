@@ -30,7 +30,7 @@ lammpsplugin_factory1 *const pair_factories[] = {&pair_factory<0>};
 lammpsplugin_factory2 *const fix_factories[] = {&fix_factory<0>, &fix_factory<1>, &fix_factory<2>,
                                                  &fix_factory<3>, &fix_factory<4>, &fix_factory<5>};
 lammpsplugin_factory2 *const compute_factories[] = {&compute_factory<0>, &compute_factory<1>,
-                                                     &compute_factory<2>};
+                                                     &compute_factory<2>, &compute_factory<3>};
 static_assert(sizeof(pair_factories) / sizeof(pair_factories[0]) == DSPHStyles::npair_styles,
               "one pair factory per entry of DSPHStyles::pair_styles");
 static_assert(sizeof(fix_factories) / sizeof(fix_factories[0]) == DSPHStyles::nfix_styles,

@@ -3,6 +3,7 @@
 #include "dsph_styles.h"
 
 #include "compute_dsph_energy.h"
+#include "compute_dsph_fragments.h"
 #include "compute_dsph_rates.h"
 #include "compute_dsph_stress_atom.h"
 #include "fix_dsph_absorb.h"
@@ -60,6 +61,8 @@ namespace DSPHStyles {
        &make_compute<ComputeDSPHStressAtom>},
       {"DSPH/RATES", "internal: rate pass of dsph/solid (made by dsph/integrate)",
        &make_compute<ComputeDSPHRates>},
+      {"dsph/fragments", "connected fragments of damaged particles: count, largest mass, ID per atom",
+       &make_compute<ComputeDSPHFragments>},
   };
 
   void register_styles(LAMMPS *lmp)

@@ -32,7 +32,7 @@ namespace DSPHStyles {
 
   // table sizes are compile-time constants so the plugin can make one
   // factory function per entry; dsph_styles.cpp checks them
-  constexpr int npair_styles = 1, nfix_styles = 6, ncompute_styles = 3;
+  constexpr int npair_styles = 1, nfix_styles = 6, ncompute_styles = 4;
   extern const PairStyleEntry pair_styles[npair_styles];
   extern const FixStyleEntry fix_styles[nfix_styles];
   extern const ComputeStyleEntry compute_styles[ncompute_styles];

@@ -17,6 +17,10 @@ Checks against the paper (Das & Cleary) and the energy books:
   plain, whose stress power is not the forces' work across cracks);
 - the crest block detaches (no chain of intact particles joins the top
   rows to the base, dsph_analysis.koyna_odds.detached) at 0.15 +- 0.02 s;
+- compute dsph/fragments in the thermo output: 1 fragment at the start of
+  the shaking, at 0.3 s the count and the largest one's mass of a search
+  over the last dump frame here (measured 3: the dam below the crack of
+  2880 particles, the crest of 525, a piece of 97), at least 2;
 - the damage fraction of the dam at 0.3 s is within 20 % of the documented
   0.0246 (doc/validation/koyna.md; measured 0.02458 in this configuration,
   0.0245 in the full default run): twice the damage fails, as does none;
@@ -110,3 +114,52 @@ check(efrac[-1] > 0 and np.all(np.diff(efrac) >= 0), "fracture dissipation posit
 vm_broken = s[t > 0.2, 18]
 check(np.max(vm_broken) < 50e6, "broken material's largest von Mises stress after 0.2 s: {:.3g} Pa (< 50 MPa)".format(
     np.max(vm_broken)))
+
+# --- compute dsph/fragments in the thermo output: the crest has detached ---
+def components(x, y, r):
+    """sizes of the components of the graph |x_i - x_j| < r (grid-binned search)"""
+    cells = {}
+    for k, (xi, yi) in enumerate(zip(x, y)):
+        cells.setdefault((int(np.floor(xi / r)), int(np.floor(yi / r))), []).append(k)
+    seen = np.zeros(len(x), dtype=bool)
+    sizes = []
+    for s0 in range(len(x)):
+        if seen[s0]:
+            continue
+        seen[s0] = True
+        stack, n = [s0], 0
+        while stack:
+            k = stack.pop()
+            n += 1
+            cx, cy = int(np.floor(x[k] / r)), int(np.floor(y[k] / r))
+            for ix in (cx - 1, cx, cx + 1):
+                for iy in (cy - 1, cy, cy + 1):
+                    for j in cells.get((ix, iy), ()):
+                        if not seen[j] and (x[j] - x[k]) ** 2 + (y[j] - y[k]) ** 2 < r * r:
+                            seen[j] = True
+                            stack.append(j)
+        sizes.append(n)
+    return sorted(sizes, reverse=True)
+
+
+rows = [l.split() for l in out.splitlines()]
+head = next(i for i in range(len(rows) - 1, -1, -1) if rows[i][:2] == ["Step", "v_ts"])
+cols = rows[head]
+block = []
+for r in rows[head + 1:]:
+    if len(r) != len(cols):
+        break
+    block.append(dict(zip(cols, (float(v) for v in r))))
+lines = frames[-1].strip().splitlines()
+names = lines[7].split()[2:]
+a = np.array([l.split() for l in lines[8:]], dtype=float)
+col = {n: a[:, k] for k, n in enumerate(names)}
+keep = (col["type"] == 1) & (col["d_dsph_damage"] < 1.0)
+sizes = [n for n in components(col["x"][keep], col["y"][keep], 2.5 * 1.0) if n > 1]
+m_p = material("concrete", POT)["rho0"] * 1.0 * 1.0
+check(block[0]["c_frag[1]"] == 1 and block[-1]["c_frag[1]"] == len(sizes) >= 2,
+      "thermo c_frag[1]: 1 fragment at the start of shaking, {} at {} s ({} of sizes {} by a search over "
+      "the last dump frame here)".format(block[-1]["c_frag[1]"], block[-1]["v_ts"], len(sizes), sizes), out)
+check(abs(block[-1]["c_frag[2]"] - sizes[0] * m_p) <= 1e-5 * sizes[0] * m_p,
+      "thermo c_frag[2], the largest fragment's mass {:.6g} kg = {} particles x {} kg of the dump search "
+      "(to the 6 digits of the thermo output)".format(block[-1]["c_frag[2]"], sizes[0], m_p), out)
