@@ -1,0 +1,105 @@
+"""A materials-file line (doc/materials_file.rst) from engineering data:
+Young's modulus, Poisson's ratio, density and a tensile strength f_t at a
+reference strain rate with its rate sensitivity n = d ln f_t / d ln rate.
+
+Usage:
+  PYTHONPATH=python python3 -m dsph_analysis.engineering_material \\
+      --E 31e9 --nu 0.2 --rho 2643 --ft 2.9e6 --rate 1 --rate-exponent 1/3 --dx 1.0
+
+prints comment lines with the derived quantities and the line
+  name rho0 K G k m C_g
+
+The derivation is that of src/DAMAGE-SPH/dsph_engineering.h (unit-tested in
+tests/unit/test_engineering.cpp; doc/materials_file.rst): Grady-Kipp damage
+under a constant strain rate peaks at a stress that rises as the rate to
+the power 3/(m+3), so m = 3/n - 3, and k is the one that puts the peak of a
+uniaxial-stress test at strain rate `rate` at f_t. The activation threshold
+sigma_th = M (k V)^(-1/m) of a particle of volume V (dx^2 x 1 m in 2D, dx^3
+in 3D) is printed too: the derivation assumes sigma_th well below f_t.
+"""
+
+import argparse
+import math
+import sys
+
+
+def number_or_ratio(text):
+    """a number, or a ratio a/b (so that 1/3 is exactly one third)"""
+    if "/" in text:
+        a, b = text.split("/", 1)
+        return float(a) / float(b)
+    return float(text)
+
+
+def moduli(E, nu):
+    """bulk and shear modulus from Young's modulus and Poisson's ratio"""
+    return E / (3.0 * (1.0 - 2.0 * nu)), E / (2.0 * (1.0 + nu))
+
+
+def derive(E, nu, rho, ft, rate, n, cg=None):
+    """dict with rho0, K, G, k, m, cg, M (P-wave modulus), r (effective
+    strain rate of the test) and tp (time to the peak)"""
+    if not (E > 0 and rho > 0 and ft > 0 and rate > 0):
+        raise ValueError("E, rho, ft and rate must be > 0")
+    if not (-1.0 < nu < 0.5):
+        raise ValueError("nu must be in (-1, 0.5), got {}".format(nu))
+    if not (0.0 < n < 1.0):
+        raise ValueError("the rate exponent must be in (0, 1), got {}".format(n))
+    K, G = moduli(E, nu)
+    M = K + 4.0 * G / 3.0
+    m = 3.0 / n - 3.0
+    if cg is None:
+        cg = 0.4 * math.sqrt(M / rho)    # the default crack speed, 0.4 c_L
+    r = E * rate / M     # damage reads sigma_max / M; a uniaxial-stress test loads it at E rate / M
+    tp = ft * (m + 4.0) / (M * r * (m + 3.0))
+    alpha = 1.0 / ((m + 4.0) * r ** m * tp ** (m + 3.0))
+    k = alpha * (m + 1.0) * (m + 2.0) * (m + 3.0) / (8.0 * math.pi * cg ** 3)
+    return {"rho0": rho, "K": K, "G": G, "k": k, "m": m, "cg": cg, "M": M, "r": r, "tp": tp}
+
+
+def threshold_stress(mat, volume):
+    """M (k V)^(-1/m), the stress at which a particle of volume V starts to damage"""
+    return mat["M"] * (mat["k"] * volume) ** (-1.0 / mat["m"])
+
+
+def material_line(name, mat):
+    return "{}  {:.6g}  {:.6g}  {:.6g}  {:.6g}  {:.6g}  {:.6g}".format(
+        name, mat["rho0"], mat["K"], mat["G"], mat["k"], mat["m"], mat["cg"])
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--E", type=float, required=True, help="Young's modulus [Pa]")
+    p.add_argument("--nu", type=float, required=True, help="Poisson's ratio")
+    p.add_argument("--rho", type=float, required=True, help="density [kg/m^3]")
+    p.add_argument("--ft", type=float, required=True, help="tensile strength [Pa] at --rate")
+    p.add_argument("--rate", type=float, required=True, help="strain rate of that strength [1/s]")
+    p.add_argument("--rate-exponent", type=number_or_ratio, required=True,
+                   help="n = d ln f_t / d ln rate, 0 < n < 1 (m = 3/n - 3); a ratio such as 1/3 is taken")
+    p.add_argument("--dx", type=float, required=True, help="particle spacing [m] (threshold at V)")
+    p.add_argument("--dimension", type=int, choices=(2, 3), default=2,
+                   help="2: V = dx^2 x 1 m (plane strain), 3: V = dx^3")
+    p.add_argument("--cg", type=float, default=None, help="crack speed [m/s] (default 0.4 c_L)")
+    p.add_argument("--name", default="concrete_engineering", help="material name")
+    a = p.parse_args(argv)
+    try:
+        mat = derive(a.E, a.nu, a.rho, a.ft, a.rate, a.rate_exponent, a.cg)
+    except ValueError as e:
+        p.error(str(e))
+    V = a.dx ** a.dimension
+    th = threshold_stress(mat, V)
+    print("# from E {:g} Pa, nu {:g}, rho {:g} kg/m3, f_t {:g} Pa at strain rate {:g}/s, rate "
+          "exponent {:g}".format(a.E, a.nu, a.rho, a.ft, a.rate, a.rate_exponent))
+    print("# M = K + 4G/3 = {:.6g} Pa, m = 3/n - 3 = {:.6g}, C_g = {:.6g} m/s, peak after {:.4g} s".format(
+        mat["M"], mat["m"], mat["cg"], mat["tp"]))
+    print("# threshold at dx {:g} m (V {:g} m3): sigma_th = M (k V)^(-1/m) = {:.4g} Pa = {:.3g} f_t; "
+          "x {:.4g} per halving of dx".format(a.dx, V, th, th / a.ft, 2.0 ** (a.dimension / mat["m"])))
+    if th >= a.ft:
+        print("WARNING: sigma_th >= f_t at this dx: the particles are too small for the derivation "
+              "(it assumes the threshold is crossed early)", file=sys.stderr)
+    print(material_line(a.name, mat))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
