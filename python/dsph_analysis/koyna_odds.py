@@ -110,11 +110,11 @@ def run_dir(outdir, seed):
     return os.path.join(outdir, "deterministic" if seed == "off" else "seed_{}".format(seed))
 
 
-def measure_run(d, dx):
-    """The metrics of one finished run in folder d (tag 'k')."""
+def measure_run(d, dx, tag="k"):
+    """The metrics of one finished run in folder d (output prefix tag)."""
     # a path prefix, not a chdir: several runs are measured at once in threads
-    m = koyna_metrics.measure(os.path.join(d, "k"))
-    frames = list(koyna_metrics.read_dump(koyna_metrics.dump_path(os.path.join(d, "k"))))
+    m = koyna_metrics.measure(os.path.join(d, tag))
+    frames = list(koyna_metrics.read_dump(koyna_metrics.dump_path(os.path.join(d, tag))))
     first, last = frames[0][1], frames[-1][1]
     dam = first["type"] == 1
     if not np.array_equal(first["id"], last["id"]):
@@ -122,7 +122,7 @@ def measure_run(d, dx):
     m["detached"] = bool(detached(first["x"][dam], first["y"][dam], last["d_dsph_damage"][dam], dx))
     # when: the first frame that is detached (frames and series rows share
     # the cadence, and damage never heals, so a bisection would do; all are cheap)
-    t = koyna_metrics.read_series(os.path.join(d, "k_series.dat"))["t"]
+    t = koyna_metrics.read_series(os.path.join(d, tag + "_series.dat"))["t"]
     m["detach_t"] = float("nan")
     if m["detached"]:
         for k, (_, fr) in enumerate(frames):
