@@ -145,10 +145,7 @@ for r in rows[head + 1:]:
     if len(r) != len(cols):
         break
     block.append(dict(zip(cols, (float(v) for v in r))))
-lines = frames[-1].strip().splitlines()
-names = lines[7].split()[2:]
-a = np.array([l.split() for l in lines[8:]], dtype=float)
-col = {n: a[:, k] for k, n in enumerate(names)}
+_, col = list(koyna_metrics.read_dump(os.path.join(tmp, "k.bin")))[-1]
 keep = (col["type"] == 1) & (col["d_dsph_damage"] < 1.0)
 sizes = [n for n in components(col["x"][keep], col["y"][keep], 2.5 * 1.0) if n > 1]
 m_p = material("concrete", POT)["rho0"] * 1.0 * 1.0
