@@ -8,8 +8,8 @@ that matplotlib reads back, larger than 4 kB, not of one colour and with
 more than 50 colours (a blank or failed plot has a handful); the frame
 figures have one panel per instant of the run they show: fig2 the four
 early instants 0.02 to 0.08 s, fig3 and fig6 the paper's instants up to the
-end of the run, 0.10 s only, so fig2 is wider than fig3; fig3 has two rows
-(stress and damage), fig6 one. A run without the series file stops with an
+end of the run, 0.10 s only, so fig2 is wider than fig3; fig3 has three rows
+(stress, stress on the paper's 0-12.5 GPa scale, damage), fig6 one. A run without the series file stops with an
 error instead of drawing empty figures.
 
 The run's binary dump (koyna.in's default, k.bin) read by
@@ -82,8 +82,9 @@ check(shape["fig2_early_waves"][1] > 1.5 * shape["fig3_fracture"][1],
       "fig2 (4 early instants) is wider than fig3 (one instant, 0.10 s): {} vs {} pixels".format(
           shape["fig2_early_waves"][1], shape["fig3_fracture"][1]))
 check(shape["fig3_fracture"][1] == shape["fig6_velocity"][1] and
-      shape["fig3_fracture"][0] > 1.5 * shape["fig6_velocity"][0],
-      "fig3 (stress and damage rows) is as wide as fig6 (velocity row) and taller: {} vs {} pixels".format(
+      shape["fig3_fracture"][0] > 2.5 * shape["fig6_velocity"][0],
+      "fig3 (three rows: stress, paper's scale, damage) is as wide as fig6 (velocity row) and more "
+      "than 2.5x as tall: {} vs {} pixels".format(
           shape["fig3_fracture"][0], shape["fig6_velocity"][0]))
 
 os.remove(os.path.join(HERE, "k_series.dat"))
