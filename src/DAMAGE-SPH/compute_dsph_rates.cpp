@@ -65,9 +65,9 @@ void ComputeDSPHRates::init_list(int, NeighList *ptr)
 
 void ComputeDSPHRates::destroy()
 {
-  memory->destroy(xhalf);
-  memory->destroy(vgrad);
-  memory->destroy(vmoment);
+  DSPHCompat::destroy_rows(memory, xhalf);
+  DSPHCompat::destroy_rows(memory, vgrad);
+  DSPHCompat::destroy_rows(memory, vmoment);
   memory->destroy(pmass);
   memory->destroy(pvol);
   memory->destroy(pmat);
@@ -77,11 +77,11 @@ void ComputeDSPHRates::grow(int n)
 {
   destroy();
   nmax = n;
-  memory->create(xhalf, nmax, 3, "dsph/rates:xhalf");
-  memory->create(vgrad, nmax, 9, "dsph/rates:vgrad");
+  DSPHCompat::create_rows(memory, xhalf, nmax, "dsph/rates:xhalf");
+  DSPHCompat::create_rows(memory, vgrad, nmax, "dsph/rates:vgrad");
   // the kernel moment only where the gradient is corrected (72 bytes per
   // particle otherwise unused)
-  if (model->needs_moment()) memory->create(vmoment, nmax, 9, "dsph/rates:vmoment");
+  if (model->needs_moment()) DSPHCompat::create_rows(memory, vmoment, nmax, "dsph/rates:vmoment");
   memory->create(pmass, nmax, "dsph/rates:pmass");
   memory->create(pvol, nmax, "dsph/rates:pvol");
   memory->create(pmat, nmax, "dsph/rates:pmat");
@@ -143,7 +143,8 @@ namespace {
 // sum with x_j - x_i in place of the velocity difference
 template <class Shape, int DIM, int GRAD> struct RatePass {
   const DSPH::Kernel<Shape> kernel;
-  double **ve, **vgrad, **vmoment;
+  double **ve;
+  DSPH::Rows<9> vgrad, vmoment;
   double *drho;
   const double *pmass, *pvol;
   double vxi, vyi, vzi, mi, ci, drho_i;

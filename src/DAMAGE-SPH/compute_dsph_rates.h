@@ -18,6 +18,7 @@ ComputeStyle(DSPH/RATES,ComputeDSPHRates);
 
 #include "compute.h"
 
+#include "dsph_rows.h"
 #include "dsph_state.h"
 
 namespace DSPH {
@@ -41,7 +42,7 @@ class ComputeDSPHRates : public Compute {
   // drho/dt into the state, the velocity gradient of each owned particle
   // into velocity_gradient() (row major 3x3)
   void rate_pass();
-  double *const *velocity_gradient() const { return vgrad; }
+  const DSPH::Rows<9> &velocity_gradient() const { return vgrad; }
 
   // instantiated by the dispatch of rate_pass(): kernel, dimension - 2,
   // list kind (dsph_pair_loop.h), gradient weights
@@ -53,9 +54,9 @@ class ComputeDSPHRates : public Compute {
   const DSPH::SolidModel *model = nullptr;
   DSPHState::View state;
   int nmax = 0;
-  double **xhalf = nullptr;      // half-step position x - dt/2 v_eval
-  double **vgrad = nullptr;      // velocity gradient, row major 3x3
-  double **vmoment = nullptr;    // kernel moment sum V_j (x_j - x_i) (x) grad_i W
+  DSPH::Rows<3> xhalf;      // half-step position x - dt/2 v_eval
+  DSPH::Rows<9> vgrad;      // velocity gradient, row major 3x3
+  DSPH::Rows<9> vmoment;    // kernel moment sum V_j (x_j - x_i) (x) grad_i W
   double *pmass = nullptr, *pvol = nullptr;    // mass, volume m/rho
   int *pmat = nullptr;           // material index, -1 for none
   bool send_rho = true;          // this forward communication also sends rho

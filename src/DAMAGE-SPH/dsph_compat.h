@@ -9,6 +9,7 @@
 #include "comm.h"
 #include "compute.h"
 #include "fix.h"
+#include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "output.h"
@@ -26,6 +27,18 @@
 
 namespace LAMMPS_NS {
 namespace DSPHCompat {
+
+  // the block of a DSPH::Rows<N> work array (dsph_rows.h): N x n doubles
+  template <class Rows> inline void create_rows(Memory *memory, Rows &rows, int n, const char *name)
+  {
+    rows.data = static_cast<double *>(
+        memory->smalloc(static_cast<bigint>(sizeof(double)) * Rows::cols * n, name));
+  }
+  template <class Rows> inline void destroy_rows(Memory *memory, Rows &rows)
+  {
+    memory->sfree(rows.data);
+    rows.data = nullptr;
+  }
 
   // neighbour list request: neighbor->request() + flags until 24Mar2022,
   // neighbor->add_request() with NeighConst flags since

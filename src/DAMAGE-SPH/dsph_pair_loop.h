@@ -41,8 +41,9 @@ enum ListKind { HALF_NEWTON_OFF = 0, HALF_NEWTON_ON = 1, FULL_LIST = 2 };
 //   pass.begin(i); pass.pair(i, j, dx, dy, dz, rsq, r, jown) ...; pass.end(i)
 // with (dx, dy, dz) = x_i - x_j and jown: the pass also updates j. In 2D
 // (DIM 2) the z arithmetic is left out: every particle sits at z = 0.
-template <int DIM, int LIST, class Pass>
-DSPH_ALWAYS_INLINE void visit_pairs(const NeighView &nl, const int *pmat, const double *const *x,
+// x: anything with x[i][k] (LAMMPS' double ** or DSPH::Rows)
+template <int DIM, int LIST, class Pass, class Positions>
+DSPH_ALWAYS_INLINE void visit_pairs(const NeighView &nl, const int *pmat, const Positions &x,
                         double cutsq, int nlocal, Pass &pass)
 {
   for (int ii = 0; ii < nl.inum; ++ii) {

@@ -38,6 +38,14 @@ namespace DSPHState {
   constexpr int tensor_cols[NTENSOR] = {6, 6, 3, 3, 6, 6, 3};
   constexpr bool tensor_carried[NTENSOR] = {true, false, true, true, true, false, true};
 
+  // which arrays exist: CORE always; REFERENCE (X0, NREF) only once pair
+  // style dsph/solid formulation total has been used (32 bytes per particle
+  // that the rate formulations never read)
+  enum FieldGroup { CORE, REFERENCE, NFIELDGROUP };
+  constexpr FieldGroup scalar_group[NSCALAR] = {CORE, CORE, CORE, CORE,     CORE,
+                                           CORE, CORE, CORE, REFERENCE};
+  constexpr FieldGroup tensor_group[NTENSOR] = {CORE, CORE, CORE, CORE, CORE, CORE, REFERENCE};
+
   // ID of the fix that owns the arrays
   constexpr const char *fix_id = "DSPH_STATE";
 
@@ -45,7 +53,8 @@ namespace DSPHState {
   // themselves change whenever the arrays grow, so they are fetched per use
   class View {
    public:
-    // false if any array is missing or has another shape
+    // false if any array of the core is missing or has another shape; the
+    // arrays of an optional group are bound where they exist
     bool bind(Atom *atom)
     {
       atom_ = atom;
@@ -53,16 +62,22 @@ namespace DSPHState {
       for (int s = 0; s < NSCALAR; ++s) {
         int flag = -1, cols = -1;
         iscalar_[s] = atom->find_custom(scalar_names[s], flag, cols);
-        ok = ok && iscalar_[s] >= 0 && flag == 1 && cols == 0;
+        const bool found = iscalar_[s] >= 0 && flag == 1 && cols == 0;
+        if (!found) iscalar_[s] = -1;
+        if (scalar_group[s] == CORE) ok = ok && found;
       }
       for (int t = 0; t < NTENSOR; ++t) {
         int flag = -1, cols = -1;
         itensor_[t] = atom->find_custom(tensor_names[t], flag, cols);
-        ok = ok && itensor_[t] >= 0 && flag == 1 && cols == tensor_cols[t];
+        const bool found = itensor_[t] >= 0 && flag == 1 && cols == tensor_cols[t];
+        if (!found) itensor_[t] = -1;
+        if (tensor_group[t] == CORE) ok = ok && found;
       }
       bound_ = ok;
       return ok;
     }
+    bool has(Scalar s) const { return iscalar_[s] >= 0; }
+    bool has(Tensor t) const { return itensor_[t] >= 0; }
     bool bound() const { return bound_; }
     double *scalar(Scalar s) const { return atom_->dvector[iscalar_[s]]; }
     double **tensor(Tensor t) const { return atom_->darray[itensor_[t]]; }

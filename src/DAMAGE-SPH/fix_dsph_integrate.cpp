@@ -231,7 +231,7 @@ void FixDSPHIntegrate::prepare_state()
       rho[i] = rho0;
       for (int k = 0; k < 3; ++k) ve[i][k] = v[i][k];
       // the reference position (formulation total), unwrapped
-      domain->unmap(atom->x[i], atom->image[i], tensor(X0)[i]);
+      if (state.has(X0)) domain->unmap(atom->x[i], atom->image[i], tensor(X0)[i]);
     }
     if (vol0[i] <= 0.0) vol0[i] = m / rho0;
   }
@@ -352,7 +352,7 @@ void FixDSPHIntegrate::stress_rates()
   double **S = tensor(STRESS), **dS = tensor(DSTRESS);
   double **Sr = tensor(RUBBLE), **dSr = tensor(DRUBBLE);
   double *D = scalar(DAMAGE);
-  double *const *L = rates->velocity_gradient();
+  const DSPH::Rows<9> &L = rates->velocity_gradient();
   const double hdt = 0.5 * update->dt;
   const bool plane = domain->dimension == 2;
   const bool rubble = model->damaged_stress == DSPH::DamagedStress::Degrade;

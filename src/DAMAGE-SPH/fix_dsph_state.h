@@ -46,6 +46,11 @@ class FixDSPHState : public Fix {
   double memory_usage() override;
 
   const DSPHState::View &view() const { return state; }
+  // adds the arrays of an optional group (all ranks, collectively: the
+  // exchange and restart sizes change with it); the reference position of
+  // group REFERENCE starts as the current unwrapped position
+  void enable(DSPHState::FieldGroup);
+  bool enabled(DSPHState::FieldGroup g) const { return (groups >> g) & 1u; }
   // the state fix (ID DSPHState::fix_id), or nullptr
   static FixDSPHState *of(class Modify *modify);
   // its model once pair_style dsph/solid has published one, or nullptr
@@ -76,7 +81,12 @@ class FixDSPHState : public Fix {
 
  private:
   DSPHState::View state;
+  unsigned groups;    // bit g: group g's arrays exist
   int nper_exchange;
+  bool active(DSPHState::Scalar s) const { return enabled(DSPHState::scalar_group[s]); }
+  bool active(DSPHState::Tensor t) const { return enabled(DSPHState::tensor_group[t]); }
+  void add_group(DSPHState::FieldGroup);
+  void count_exchange();
 };
 
 }    // namespace LAMMPS_NS

@@ -66,8 +66,7 @@ PairDSPHSolid::PairDSPHSolid(LAMMPS *lmp) :
     // degrade model (the model's default) keeps broken material's stress
     // bounded
     art_eps(0.6), art_n(4), art_mode(ART_SHIFTED), nsingular(0), singular_warned(0),
-    store(nullptr), nmax(0), sig_rho2(nullptr), art(nullptr), vmoment(nullptr), fvisc(nullptr),
-    bcorr(nullptr), amat(nullptr), tl_m(nullptr), tl_g(nullptr), tl_found(nullptr),
+    store(nullptr), nmax(0), tl_found(nullptr),
     hourglass(0.0), tl_missing(0), pmass(nullptr), pvol(nullptr), art_active(nullptr),
     art_fref(nullptr), pmat(nullptr), pcL(nullptr), comm_stage(0), reverse_stage(0)
 {
@@ -397,6 +396,11 @@ void PairDSPHSolid::init_style()
   if (!store || !state.bind(atom))
     error->all(FLERR, "Pair style dsph/solid: the per-particle state (custom per-atom arrays "
                       "dsph_rho, dsph_stress, ...) is missing; fix {} was deleted", fix_id);
+  // the reference position and neighbour count exist only where needed
+  if (model.formulation_total && !state.has(X0)) {
+    store->enable(REFERENCE);
+    state.bind(atom);
+  }
   // the state is a rate form (rho and S are integrated in time, not
   // functions of the positions): there is no energy to minimise
   if (update->whichflag == 2)
@@ -435,14 +439,14 @@ void PairDSPHSolid::destroy_work()
   memory->destroy(art_fref);
   memory->destroy(pmat);
   memory->destroy(pcL);
-  memory->destroy(sig_rho2);
-  memory->destroy(art);
-  memory->destroy(vmoment);
-  memory->destroy(fvisc);
-  memory->destroy(bcorr);
-  memory->destroy(amat);
-  memory->destroy(tl_m);
-  memory->destroy(tl_g);
+  DSPHCompat::destroy_rows(memory, sig_rho2);
+  DSPHCompat::destroy_rows(memory, art);
+  DSPHCompat::destroy_rows(memory, vmoment);
+  DSPHCompat::destroy_rows(memory, fvisc);
+  DSPHCompat::destroy_rows(memory, bcorr);
+  DSPHCompat::destroy_rows(memory, amat);
+  DSPHCompat::destroy_rows(memory, tl_m);
+  DSPHCompat::destroy_rows(memory, tl_g);
   memory->destroy(tl_found);
 }
 
@@ -455,21 +459,21 @@ void PairDSPHSolid::grow_work(int n)
   memory->create(pmass, nmax, "pair:pmass");
   memory->create(art_active, nmax, "pair:art_active");
   memory->create(art_fref, nmax, "pair:art_fref");
-  memory->create(fvisc, nmax, 4, "pair:fvisc");
+  DSPHCompat::create_rows(memory, fvisc, nmax, "pair:fvisc");
   if (model.formulation_corrected) {
     memory->create(pvol, nmax, "pair:pvol");
-    memory->create(vmoment, nmax, 9, "pair:vmoment");
-    memory->create(bcorr, nmax, 9, "pair:bcorr");
-    memory->create(amat, nmax, 9, "pair:amat");
+    DSPHCompat::create_rows(memory, vmoment, nmax, "pair:vmoment");
+    DSPHCompat::create_rows(memory, bcorr, nmax, "pair:bcorr");
+    DSPHCompat::create_rows(memory, amat, nmax, "pair:amat");
   }
   if (model.formulation_total) {
-    memory->create(amat, nmax, 9, "pair:amat");
-    memory->create(tl_m, nmax, 9, "pair:tl_m");
-    memory->create(tl_g, nmax, 9, "pair:tl_g");
+    DSPHCompat::create_rows(memory, amat, nmax, "pair:amat");
+    DSPHCompat::create_rows(memory, tl_m, nmax, "pair:tl_m");
+    DSPHCompat::create_rows(memory, tl_g, nmax, "pair:tl_g");
     memory->create(tl_found, nmax, "pair:tl_found");
   }
-  memory->create(sig_rho2, nmax, 6, "pair:sig_rho2");
-  memory->create(art, nmax, 6, "pair:art");
+  DSPHCompat::create_rows(memory, sig_rho2, nmax, "pair:sig_rho2");
+  DSPHCompat::create_rows(memory, art, nmax, "pair:art");
 }
 
 int PairDSPHSolid::list_kind() const
@@ -688,7 +692,7 @@ double PairDSPHSolid::viscous_power(double **v) const
 namespace {
 template <class Shape, int DIM> struct MomentPass {
   const DSPH::Kernel<Shape> kernel;
-  double **vmoment;
+  DSPH::Rows<9> vmoment;
   const double *pvol;
   double ci;
   double *Bi;
@@ -758,9 +762,12 @@ template <class Shape, int DIM, int VISC, int ART, int FORM> struct PairDSPHSoli
   // copies of what the loop reads, so that none of it is reloaded per pair
   PairDSPHSolid &p;
   const DSPH::Kernel<Shape> kernel;
-  double **f, **ve, **fvisc;
+  double **f, **ve;
+  DSPH::Rows<4> fvisc;
   const double *rho, *pcL, *pmass, *pvol, *art_fref;
-  double **sig_rho2, **amat, **art;
+  DSPH::Rows<6> sig_rho2;
+  DSPH::Rows<9> amat;
+  DSPH::Rows<6> art;
   const int *art_active;
   const double h, visc_alpha, visc_beta, inv_w_dx;
   const int artn;

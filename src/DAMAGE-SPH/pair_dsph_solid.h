@@ -21,6 +21,7 @@ PairStyle(dsph/solid,PairDSPHSolid);
 
 #include "dsph_model.h"
 #include "dsph_pair_loop.h"
+#include "dsph_rows.h"
 #include "dsph_state.h"
 
 #include <vector>
@@ -82,18 +83,18 @@ class PairDSPHSolid : public Pair {
 
   // per-particle work arrays (owned + ghost)
   int nmax;
-  double **sig_rho2;    // damaged stress / rho^2 at the evaluation state
-  double **art;         // artificial stress tensor R (in-plane in 2D)
-  double **vmoment;     // formulation corrected: kernel moment V_j (x_j - x_i) (x) grad_i W
-  double **fvisc;       // artificial-viscosity (and dissipative artificial-stress) part of the
+  DSPH::Rows<6> sig_rho2;    // damaged stress / rho^2 at the evaluation state
+  DSPH::Rows<6> art;         // artificial stress tensor R (in-plane in 2D)
+  DSPH::Rows<9> vmoment;     // formulation corrected: kernel moment V_j (x_j - x_i) (x) grad_i W
+  DSPH::Rows<4> fvisc;       // artificial-viscosity (and dissipative artificial-stress) part of the
                         // force, and [3] the particle's share of the viscous dissipation rate
-  double **bcorr;       // formulation corrected: C = B^-T at the force positions (identity if singular)
-  double **amat;        // formulation corrected: sigma C (damaged total stress), row major 3x3
+  DSPH::Rows<9> bcorr;       // formulation corrected: C = B^-T at the force positions (identity if singular)
+  DSPH::Rows<9> amat;        // formulation corrected: sigma C (damaged total stress), row major 3x3
                         // formulation total: P C (PK1 stress times M^-T)
   // formulation total: reference kernel moment M, then the deformation
   // gradient F (row major 3x3); the sum G of the current relative positions;
   // reference pairs found in the neighbour list
-  double **tl_m, **tl_g;
+  DSPH::Rows<9> tl_m, tl_g;
   double *tl_found;
   double hourglass;     // formulation total: hourglass coefficient alpha
   bigint tl_missing;    // owned particles with a reference pair missing from the list

@@ -68,7 +68,8 @@ struct TLForceRun {
 
 template <class Shape, int DIM> struct PairDSPHSolid::TLMomentPass {
   const DSPH::Kernel<Shape> kernel;
-  double **x, **m, **g;
+  double **x;
+  DSPH::Rows<9> m, g;
   double *found;
   const double *vol0;
   double xi = 0.0, yi = 0.0, zi = 0.0, v0i = 0.0;
@@ -124,7 +125,9 @@ template <int SHAPE, int DIM_2, int LIST> void PairDSPHSolid::tl_moment_pass()
 template <class Shape, int DIM, int HG> struct PairDSPHSolid::TLForcePass {
   PairDSPHSolid &p;
   const DSPH::Kernel<Shape> kernel;
-  double **x, **f, **A, **F, **X;
+  double **x, **f;
+  DSPH::Rows<9> A, F;
+  DSPH::Rows<6> X;    // the reference positions (columns 0-2)
   const double *vol0, *young;
   const int *pmat;
   const double alpha;

@@ -17,9 +17,18 @@ dsph_total_lagrangian.h; doc/pair_dsph_solid.rst).
    error that asks for a larger skin.
 4. Bad input: a damageable material, explicit visc or artstress, vgrad
    corrected, hourglass without formulation total, a negative hourglass.
+5. The reference fields (d2_dsph_x0, d_dsph_nref) exist only once
+   formulation total is used (a dump of d2_dsph_x0 is refused with the plain
+   formulation), and they travel through restart files: 150 steps +
+   write_restart, read_restart + 150 steps on 2 ranks give the energy of the
+   300-step run to 1e-10 relative. A restart that lost the reference
+   (reference = the positions at the restart) resets the stored energy:
+   the 150-step energy is asserted to be more than 1 % of the total, so such
+   a loss fails.
 """
 
 import os
+import tempfile
 from lmprun import run, thermo, check, SOURCE_DIR
 from dsph_inputs import spinning_block
 
@@ -142,3 +151,39 @@ for args, mat, msg in (
 # explicit off values are accepted
 run(BAD.format(args="formulation total visc off artstress off vgrad plain hourglass 0", mat="steel_like",
                pot=pot))
+
+# --- 5. reference fields only where used, and through restart files ---------
+out = run(BAD.format(args="", mat="steel_like", pot=pot).replace(
+    "run 0", "dump d all custom 1 x0.dump id d2_dsph_x0[1]\nrun 0"), expect_fail=True)
+check("dsph_x0" in out and "ERROR" in out, "plain formulation: no d2_dsph_x0 to dump", out)
+
+RESTART_TAIL = """
+pair_style dsph/solid 0.01 hfac 1.3 formulation total
+pair_coeff * * {pot} steel_like
+neighbor 0.003 bin
+fix int all dsph/integrate
+thermo_style custom step ke pe
+thermo_modify format float %.16g norm no
+thermo 50
+timestep 2.0e-7
+run 150
+write_dump all custom x0.dump id d2_dsph_x0[1] d2_dsph_x0[2] d_dsph_nref modify sort id
+"""
+d = tempfile.mkdtemp(prefix="dsph_total_restart_")
+first = BLOCK.format(pot=pot, newton="on", neigh="half", skin=0.003, vx=0.0, hfac=1.3,
+                     mat="steel_like", mass=0.78).replace("run 300", "run 150\nwrite_restart tl.restart")
+half = thermo(run(first, np=2, cwd=d))[-1][-1]
+out = run("units si\ndimension 2\natom_modify map array\nread_restart tl.restart\n" +
+          RESTART_TAIL.format(pot=pot), np=2, cwd=d)
+last = thermo(out)[-1][-1]
+e_restart = last["KinEng"] + last["PotEng"]
+check(half["PotEng"] > 0.01 * (half["KinEng"] + half["PotEng"]),
+      "restart: stored energy {:.4g} J at step 150 (a lost reference would reset it)".format(half["PotEng"]))
+check(abs(e_restart - e1) <= 1e-10 * abs(e1),
+      "restart on 2 ranks: energy {:.15g} vs the 300-step run {:.15g}".format(e_restart, e1))
+with open(os.path.join(d, "x0.dump")) as f:
+    rows = [l.split() for l in f.read().split("ITEM: ATOMS")[1].splitlines()[1:] if l.strip()]
+# atom 1 sits at the lattice origin of the body: its reference position is (0, 0)
+check(len(rows) == 117 and abs(float(rows[0][1])) < 1e-12 and float(rows[0][3]) >= 2,
+      "restart: reference positions and neighbour counts read back ({} atoms, atom 1 at "
+      "X0 = ({}, {}), {} reference pairs)".format(len(rows), rows[0][1], rows[0][2], rows[0][3]))
