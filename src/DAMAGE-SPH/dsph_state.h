@@ -42,8 +42,8 @@ namespace DSPHState {
   // style dsph/solid formulation total has been used (32 bytes per particle
   // that the rate formulations never read)
   enum FieldGroup { CORE, REFERENCE, NFIELDGROUP };
-  constexpr FieldGroup scalar_group[NSCALAR] = {CORE, CORE, CORE, CORE,     CORE,
-                                           CORE, CORE, CORE, REFERENCE};
+  constexpr FieldGroup scalar_group[NSCALAR] = {CORE, CORE, CORE, CORE, CORE,
+                                                CORE, CORE, CORE, REFERENCE};
   constexpr FieldGroup tensor_group[NTENSOR] = {CORE, CORE, CORE, CORE, CORE, CORE, REFERENCE};
 
   // ID of the fix that owns the arrays

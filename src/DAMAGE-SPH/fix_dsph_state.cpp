@@ -27,10 +27,9 @@ FixDSPHState::FixDSPHState(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
   create_attribute = 1;
 
   groups = 0;
-  add_group(CORE);
+  add_group(CORE);    // zeroed: the owned atoms start without a state
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
 }
 
 FixDSPHState::~FixDSPHState()
