@@ -280,15 +280,7 @@ def main():
         os.makedirs(a.outdir, exist_ok=True)
         sys.exit(koyna_odds.run_pool(a.jobs, lambda j: ("pga {:g} seed {}".format(*j), one_run(a, *j)[2]), jobs))
     elif a.cmd == "report":
-        runs, det = collect(a.outdir)
-        if not runs:
-            sys.exit("no finished runs in {}".format(a.outdir))
-        stats = statistics(runs, det)
-        text = json.dumps(stats, indent=1)
-        print(text)
-        if a.json:
-            with open(a.json, "w") as f:
-                f.write(text + "\n")
+        stats, _, _ = koyna_odds.report(a, collect, statistics)
         if a.plot:
             plot(stats, a.plot)
     else:

@@ -316,6 +316,22 @@ def add_run_arguments(r):
     r.add_argument("--var", nargs=2, action="append", metavar=("NAME", "VALUE"))
 
 
+def report(a, collect, statistics):
+    """the report command of this tool and koyna_fragility: the statistics
+    of the finished runs in a.outdir printed as JSON (and written to
+    a.json); returns (stats, runs, det) for the plot"""
+    runs, det = collect(a.outdir)
+    if not runs:
+        sys.exit("no finished runs in {}".format(a.outdir))
+    stats = statistics(runs, det)
+    text = json.dumps(stats, indent=1)
+    print(text)
+    if a.json:
+        with open(a.json, "w") as f:
+            f.write(text + "\n")
+    return stats, runs, det
+
+
 def add_report_arguments(p):
     p.add_argument("--outdir", required=True)
     p.add_argument("--json")
@@ -337,15 +353,7 @@ def main():
         sys.exit(run_pool(a.jobs, lambda s: ("seed {}".format(s),) + one_run(a, s)[1:],
                           parse_seeds(a.seeds)))
     elif a.cmd == "report":
-        runs, det = collect(a.outdir)
-        if not runs:
-            sys.exit("no finished runs in {}".format(a.outdir))
-        stats = statistics(runs, det)
-        text = json.dumps(stats, indent=1)
-        print(text)
-        if a.json:
-            with open(a.json, "w") as f:
-                f.write(text + "\n")
+        stats, runs, det = report(a, collect, statistics)
         if a.plot:
             plot(stats, runs, det, a.plot)
     else:
