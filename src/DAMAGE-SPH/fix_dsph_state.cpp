@@ -71,13 +71,21 @@ void FixDSPHState::add_group(FieldGroup g)
   count_exchange();
 }
 
+// values per atom that migrate and go to restart files, for the groups
+// whose bits are set
+static int carried_values(unsigned groups)
+{
+  int n = 0;
+  for (int s = 0; s < NSCALAR; ++s)
+    if (((groups >> scalar_group[s]) & 1u) && scalar_carried[s]) ++n;
+  for (int t = 0; t < NTENSOR; ++t)
+    if (((groups >> tensor_group[t]) & 1u) && tensor_carried[t]) n += tensor_cols[t];
+  return n;
+}
+
 void FixDSPHState::count_exchange()
 {
-  nper_exchange = 0;
-  for (int s = 0; s < NSCALAR; ++s)
-    if (active((Scalar) s) && scalar_carried[s]) nper_exchange += 1;
-  for (int t = 0; t < NTENSOR; ++t)
-    if (active((Tensor) t) && tensor_carried[t]) nper_exchange += tensor_cols[t];
+  nper_exchange = carried_values(groups);
   maxexchange = nper_exchange;
 }
 
@@ -201,12 +209,7 @@ int FixDSPHState::maxsize_restart()
 // rank's partial sums)
 static double restart_format()
 {
-  int n = 0;
-  for (int s = 0; s < NSCALAR; ++s)
-    if (scalar_group[s] == CORE && scalar_carried[s]) ++n;
-  for (int t = 0; t < NTENSOR; ++t)
-    if (tensor_group[t] == CORE && tensor_carried[t]) n += tensor_cols[t];
-  return 4000.0 + n;
+  return 4000.0 + carried_values(1u << CORE);
 }
 
 void FixDSPHState::write_restart(FILE *fp)
